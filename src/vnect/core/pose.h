@@ -1,0 +1,39 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "vnect/core/observation.h"
+
+namespace vnect {
+
+// How the skeleton fit of one frame went (a "pose line"'s "fit" field).
+struct FitStats {
+  int iterations = 0;
+  double cost = 0.0;     // Final E_total.
+  int64_t time_us = 0;   // Wall time of the solve.
+};
+
+// The system's output for one frame: the fitted, filtered skeleton (paper §4.2: P^G_t, θ_t, d_t).
+struct SkeletonPose {
+  int64_t frame = 0;
+  int64_t timestamp_us = 0;
+  TrackingState state = TrackingState::kUntracked;  // kUntracked: the fields below are not set.
+  Joints3D joints_3d_global_mm{};  // P^G in camera space (OpenCV axes), mm.
+  Eigen::Vector3d root_mm = Eigen::Vector3d::Zero();  // d: the pelvis in camera space, mm.
+  Joints3D joints_3d_mm{};         // P^G − d: root-relative, camera-aligned axes, mm.
+  // θ: each joint's rotation relative to its parent's frame, applied to the rest pose of the
+  // skeleton (identity everywhere = rest pose); index = joint id. The root's entry is its rotation
+  // in camera space.
+  std::array<Eigen::Quaterniond, kNumJoints> joint_rotations{};
+  FitStats fit;
+  // Filled by `vnect run`, absent for `vnect fit`.
+  std::optional<Keypoints2D> keypoints_2d;
+  std::optional<BoundingBox> box;
+};
+
+}  // namespace vnect
