@@ -1,0 +1,342 @@
+#include "vnect/video/frame_source.h"
+
+#include <glob.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace vnect {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::array<std::string_view, 10> kImageExtensions = {
+    ".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".webp", ".ppm", ".pgm", ".pnm"};
+
+bool HasImageExtension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return std::find(kImageExtensions.begin(), kImageExtensions.end(), ext) != kImageExtensions.end();
+}
+
+bool IsAllDigits(const std::string& s) {
+  return !s.empty() && s.size() < 6 &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+// Converts whatever OpenCV decoded (grey, BGRA, 16-bit) to 8-bit BGR.
+cv::Mat ToBgr8(const cv::Mat& image) {
+  cv::Mat bgr = image;
+  if (bgr.depth() != CV_8U) {
+    double scale = bgr.depth() == CV_16U ? 1.0 / 257.0 : 1.0;
+    bgr.convertTo(bgr, CV_8U, scale);
+  }
+  if (bgr.channels() == 1) cv::cvtColor(bgr, bgr, cv::COLOR_GRAY2BGR);
+  if (bgr.channels() == 4) cv::cvtColor(bgr, bgr, cv::COLOR_BGRA2BGR);
+  return bgr;
+}
+
+int64_t SteadyMicros() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// A video file, camera or URL through cv::VideoCapture.
+class CaptureSource : public FrameSource {
+ public:
+  CaptureSource(InputKind kind, std::string description, const FrameSourceOptions& options,
+                cv::VideoCapture capture)
+      : FrameSource(kind, std::move(description), options), capture_(std::move(capture)) {
+    frame_size_ = cv::Size(static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)),
+                           static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT)));
+    double fps = capture_.get(cv::CAP_PROP_FPS);
+    fps_ = (std::isfinite(fps) && fps > 0.5 && fps < 1000.0) ? fps : options.fallback_fps;
+  }
+
+  // Frames the container says it holds; -1 when it does not say (cameras, streams).
+  int64_t ContainerFrames() {
+    if (live()) return -1;
+    double n = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+    return std::isfinite(n) && n > 0 ? static_cast<int64_t>(n) : -1;
+  }
+
+ protected:
+  StatusOr<bool> Decode(cv::Mat& bgr, std::optional<int64_t>& source_timestamp_us) override {
+    cv::Mat image;
+    if (!capture_.read(image) || image.empty()) {
+      if (live()) {
+        return UnavailableError("'" + description_ + "' stopped delivering frames");
+      }
+      return false;
+    }
+    if (live()) {
+      // Cameras and streams: the time the frame arrived, on the steady clock.
+      if (!clock_origin_us_) clock_origin_us_ = SteadyMicros();
+      source_timestamp_us = SteadyMicros() - *clock_origin_us_;
+    } else {
+      // Files: the frame's presentation time as the container says it.
+      double msec = capture_.get(cv::CAP_PROP_POS_MSEC);
+      if (std::isfinite(msec) && msec >= 0) source_timestamp_us = std::llround(msec * 1000.0);
+    }
+    bgr = ToBgr8(image);
+    return true;
+  }
+
+  StatusOr<bool> Skip() override {
+    if (!capture_.grab()) {
+      if (live()) return UnavailableError("'" + description_ + "' stopped delivering frames");
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  cv::VideoCapture capture_;
+  std::optional<int64_t> clock_origin_us_;
+};
+
+// Still images from a folder, a glob or a single file, timestamped at options.fallback_fps.
+class ImageSequenceSource : public FrameSource {
+ public:
+  ImageSequenceSource(InputKind kind, std::string description, const FrameSourceOptions& options,
+                      std::vector<std::string> paths)
+      : FrameSource(kind, std::move(description), options), paths_(std::move(paths)) {
+    fps_ = options.fallback_fps;
+  }
+
+  int64_t size() const { return static_cast<int64_t>(paths_.size()); }
+
+ protected:
+  StatusOr<bool> Decode(cv::Mat& bgr, std::optional<int64_t>& /*source_timestamp_us*/) override {
+    if (next_ >= paths_.size()) return false;
+    const std::string& path = paths_[next_++];
+    cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+    if (image.empty()) {
+      return InvalidArgumentError("cannot decode image '" + path + "' (" + description_ + ")");
+    }
+    bgr = ToBgr8(image);
+    if (frame_size_.empty()) frame_size_ = bgr.size();
+    return true;
+  }
+
+  StatusOr<bool> Skip() override {
+    if (next_ >= paths_.size()) return false;
+    ++next_;
+    return true;
+  }
+
+ private:
+  std::vector<std::string> paths_;
+  size_t next_ = 0;
+};
+
+StatusOr<std::vector<std::string>> ListImageFolder(const std::string& dir) {
+  std::vector<std::string> paths;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file() && HasImageExtension(entry.path())) {
+      paths.push_back(entry.path().string());
+    }
+  }
+  if (ec) return NotFoundError("cannot list folder '" + dir + "': " + ec.message());
+  if (paths.empty()) {
+    return NotFoundError("folder '" + dir +
+                         "' holds no image files (.jpg, .png, .bmp, .tif, .webp, .ppm)");
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+StatusOr<std::vector<std::string>> ExpandGlob(const std::string& pattern) {
+  glob_t matches{};
+  int rc = ::glob(pattern.c_str(), 0, nullptr, &matches);
+  std::vector<std::string> paths;
+  if (rc == 0) {
+    for (size_t i = 0; i < matches.gl_pathc; ++i) {
+      fs::path path(matches.gl_pathv[i]);
+      if (fs::is_regular_file(path) && HasImageExtension(path)) paths.push_back(path.string());
+    }
+  }
+  globfree(&matches);
+  if (paths.empty()) return NotFoundError("no image files match '" + pattern + "'");
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+StatusOr<std::unique_ptr<FrameSource>> OpenCapture(InputKind kind, const std::string& input,
+                                                    const FrameSourceOptions& options,
+                                                    int64_t* container_frames) {
+  cv::VideoCapture capture;
+  if (kind == InputKind::kCamera) {
+    std::string device = "/dev/video" + input;
+    if (!fs::exists(device)) {
+      return NotFoundError("camera " + input + " not found: " + device +
+                           " does not exist (is a camera plugged in? `ls /dev/video*`)");
+    }
+    if (!capture.open(std::stoi(input), cv::CAP_V4L2)) {
+      return UnavailableError("camera " + input + " (" + device +
+                              ") cannot be opened: in use, or no permission (group 'video')");
+    }
+  } else if (kind == InputKind::kStream) {
+    if (!capture.open(input, cv::CAP_FFMPEG)) {
+      return UnavailableError("cannot open stream '" + input +
+                              "': the server does not answer or the URL is wrong");
+    }
+  } else {
+    std::error_code ec;
+    if (!fs::exists(input, ec)) return NotFoundError("input '" + input + "' does not exist");
+    if (!fs::is_regular_file(input, ec)) {
+      return InvalidArgumentError("input '" + input + "' is not a regular file");
+    }
+    if (!capture.open(input, cv::CAP_FFMPEG)) {
+      return InvalidArgumentError("'" + input +
+                                  "' is not a video OpenCV can decode (nor an image file)");
+    }
+  }
+  auto source = std::make_unique<CaptureSource>(kind, input, options, std::move(capture));
+  *container_frames = source->ContainerFrames();
+  return std::unique_ptr<FrameSource>(std::move(source));
+}
+
+}  // namespace
+
+const char* InputKindName(InputKind kind) {
+  switch (kind) {
+    case InputKind::kVideoFile: return "video file";
+    case InputKind::kCamera: return "camera";
+    case InputKind::kImageFolder: return "image folder";
+    case InputKind::kImageGlob: return "image glob";
+    case InputKind::kImageFile: return "image file";
+    case InputKind::kStream: return "stream";
+  }
+  return "?";
+}
+
+InputKind ClassifyInput(const std::string& input) {
+  if (IsAllDigits(input)) return InputKind::kCamera;
+  if (input.find("://") != std::string::npos) return InputKind::kStream;
+  std::error_code ec;
+  if (fs::is_directory(input, ec)) return InputKind::kImageFolder;
+  if (!fs::exists(input, ec) && input.find_first_of("*?[") != std::string::npos) {
+    return InputKind::kImageGlob;
+  }
+  if (HasImageExtension(input) && fs::is_regular_file(input, ec)) return InputKind::kImageFile;
+  return InputKind::kVideoFile;
+}
+
+Status FrameSourceOptions::Validate() const {
+  if (start_frame < 0) return InvalidArgumentError("--start must be >= 0");
+  if (max_frames < -1 || max_frames == 0) {
+    return InvalidArgumentError("--max-frames must be positive (or -1 for all frames)");
+  }
+  if (!(fallback_fps > 0.0 && fallback_fps <= 1000.0)) {
+    return InvalidArgumentError("--fps must be in (0, 1000]");
+  }
+  return OkStatus();
+}
+
+StatusOr<std::optional<Frame>> FrameSource::DecodeFrame() {
+  Frame frame;
+  std::optional<int64_t> source_timestamp_us;
+  VNECT_ASSIGN_OR_RETURN(bool got, Decode(frame.bgr, source_timestamp_us));
+  if (!got) return std::optional<Frame>();
+  frame.index = next_index_++;
+  const double period_us = 1e6 / fps_;
+  int64_t timestamp_us = source_timestamp_us.value_or(std::llround(frame.index * period_us));
+  // Containers with broken or repeated timestamps (and --start on a stream) must not produce a
+  // non-increasing clock: downstream filters divide by the time step.
+  if (timestamp_us <= last_timestamp_us_) {
+    timestamp_us = last_timestamp_us_ + std::max<int64_t>(1, std::llround(period_us));
+  }
+  last_timestamp_us_ = timestamp_us;
+  frame.timestamp_us = timestamp_us;
+  return std::optional<Frame>(std::move(frame));
+}
+
+Status FrameSource::Prime(int64_t source_frames) {
+  for (int64_t i = 0; i < options_.start_frame; ++i) {
+    VNECT_ASSIGN_OR_RETURN(bool skipped, Skip());
+    if (!skipped) {
+      return OutOfRangeError("'" + description_ + "' has only " + std::to_string(i) +
+                             " frames, fewer than --start " + std::to_string(options_.start_frame));
+    }
+    ++next_index_;
+  }
+  VNECT_ASSIGN_OR_RETURN(primed_, DecodeFrame());
+  if (!primed_) {
+    if (options_.start_frame > 0) {
+      return OutOfRangeError("'" + description_ + "' has no frames after --start " +
+                             std::to_string(options_.start_frame));
+    }
+    return OutOfRangeError("'" + description_ + "' has no frames");
+  }
+  if (frame_size_.empty() || frame_size_ != primed_->bgr.size()) frame_size_ = primed_->bgr.size();
+  if (source_frames >= 0) {
+    expected_frames_ = std::max<int64_t>(1, source_frames - options_.start_frame);
+    if (options_.max_frames > 0) expected_frames_ = std::min(expected_frames_, options_.max_frames);
+  }
+  return OkStatus();
+}
+
+StatusOr<std::optional<Frame>> FrameSource::Next() {
+  if (options_.max_frames > 0 && returned_ >= options_.max_frames) return std::optional<Frame>();
+  std::optional<Frame> frame;
+  if (primed_) {
+    frame = std::move(primed_);
+    primed_.reset();
+  } else {
+    VNECT_ASSIGN_OR_RETURN(frame, DecodeFrame());
+  }
+  if (frame) ++returned_;
+  return frame;
+}
+
+StatusOr<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input,
+                                                       const FrameSourceOptions& options) {
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  if (input.empty()) return InvalidArgumentError("--input is empty");
+  InputKind kind = ClassifyInput(input);
+  std::unique_ptr<FrameSource> source;
+  int64_t source_frames = -1;
+  switch (kind) {
+    case InputKind::kImageFolder:
+    case InputKind::kImageGlob:
+    case InputKind::kImageFile: {
+      std::vector<std::string> paths;
+      if (kind == InputKind::kImageFolder) {
+        VNECT_ASSIGN_OR_RETURN(paths, ListImageFolder(input));
+      } else if (kind == InputKind::kImageGlob) {
+        VNECT_ASSIGN_OR_RETURN(paths, ExpandGlob(input));
+      } else {
+        paths = {input};
+      }
+      auto sequence =
+          std::make_unique<ImageSequenceSource>(kind, input, options, std::move(paths));
+      source_frames = sequence->size();
+      source = std::move(sequence);
+      break;
+    }
+    case InputKind::kVideoFile:
+    case InputKind::kCamera:
+    case InputKind::kStream: {
+      VNECT_ASSIGN_OR_RETURN(source, OpenCapture(kind, input, options, &source_frames));
+      break;
+    }
+  }
+  VNECT_RETURN_IF_ERROR(source->Prime(source_frames));
+  return source;
+}
+
+}  // namespace vnect

@@ -1,0 +1,105 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "vnect/core/status.h"
+#include "vnect/video/frame.h"
+
+namespace vnect {
+
+// What an input string names (see ClassifyInput).
+enum class InputKind {
+  kVideoFile,      // A file OpenCV's FFmpeg backend decodes.
+  kCamera,         // A V4L2 camera index ("0" = /dev/video0).
+  kImageFolder,    // A directory: its image files in name order.
+  kImageGlob,      // A pattern with * ? or [: the matching image files in name order.
+  kImageFile,      // A single image: a one-frame stream.
+  kStream,         // An rtsp://, http:// ... URL.
+};
+
+const char* InputKindName(InputKind kind);
+
+// Decides what `input` names, without opening it (a missing path is still a kVideoFile: opening
+// it reports it missing).
+InputKind ClassifyInput(const std::string& input);
+
+struct FrameSourceOptions {
+  // Frames of the source skipped before the first one returned (--start).
+  int64_t start_frame = 0;
+  // Most frames returned; -1 = until the source ends (--max-frames).
+  int64_t max_frames = -1;
+  // Frame rate that timestamps image sequences, and videos whose container says none, frames/s.
+  double fallback_fps = 30.0;
+
+  Status Validate() const;
+};
+
+// A stream of frames from a video file, camera, image sequence or URL, through OpenCV.
+// Opening checks the input fully (exists, decodes, has at least one frame) so that callers fail
+// before doing any work. Thread-compatible.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+
+  // The next frame, std::nullopt at the end of the stream (or after max_frames), or an error
+  // (a camera unplugged, an image of a sequence that does not decode).
+  StatusOr<std::optional<Frame>> Next();
+
+  // Live sources (cameras, URLs) produce frames on their own clock: a consumer that falls
+  // behind must drop frames. Files and image sequences wait for the consumer.
+  bool live() const { return kind_ == InputKind::kCamera || kind_ == InputKind::kStream; }
+  InputKind kind() const { return kind_; }
+  cv::Size frame_size() const { return frame_size_; }
+  // Frames per second the source states (or the fallback).
+  double fps() const { return fps_; }
+  // Frames Next() will return, when known in advance (files, sequences); -1 otherwise.
+  int64_t expected_frames() const { return expected_frames_; }
+  // The input as the user gave it, for messages.
+  const std::string& description() const { return description_; }
+
+ protected:
+  FrameSource(InputKind kind, std::string description, const FrameSourceOptions& options)
+      : kind_(kind), description_(std::move(description)), options_(options) {}
+
+  // Decodes the source's next frame into `bgr` and says its timestamp if the source knows one
+  // (std::nullopt: derive from the frame rate). Returns false at the end of the stream.
+  virtual StatusOr<bool> Decode(cv::Mat& bgr, std::optional<int64_t>& source_timestamp_us) = 0;
+  // Moves past the next frame without decoding it fully; false at the end of the stream.
+  virtual StatusOr<bool> Skip() = 0;
+
+  // Called by Open(): skips options_.start_frame frames and decodes the first one, so that an
+  // empty stream or a start past the end fails at open time.
+  Status Prime(int64_t source_frames);
+
+  InputKind kind_;
+  std::string description_;
+  FrameSourceOptions options_;
+  cv::Size frame_size_;
+  double fps_ = 0.0;
+  int64_t expected_frames_ = -1;
+
+ private:
+  friend StatusOr<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string&,
+                                                               const FrameSourceOptions&);
+  std::optional<Frame> primed_;  // The first frame, decoded by Prime().
+  int64_t next_index_ = 0;       // Source index of the next frame Decode() gives.
+  int64_t returned_ = 0;         // Frames Next() has returned.
+  int64_t last_timestamp_us_ = -1;
+  std::optional<int64_t> first_source_timestamp_us_;
+
+  StatusOr<std::optional<Frame>> DecodeFrame();
+};
+
+// Opens `input`: a video file, a camera index ("0"), a folder of images, a glob ("dir/*.png"),
+// an image file, or a URL (rtsp://, http://, https://). Errors: kNotFound (missing file or
+// camera, glob matching nothing), kInvalidArgument (not a video or image), kOutOfRange (no frames,
+// or --start past the end), kUnavailable (a URL that does not answer).
+StatusOr<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input,
+                                                       const FrameSourceOptions& options);
+
+}  // namespace vnect

@@ -1,0 +1,146 @@
+#include "vnect/video/overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vnect/core/joints.h"
+
+namespace vnect {
+namespace {
+
+enum class Side { kCentre, kRight, kLeft };
+
+Side JointSide(int joint) {
+  switch (joint) {
+    case kRightShoulder: case kRightElbow: case kRightWrist: case kRightHand:
+    case kRightHip: case kRightKnee: case kRightAnkle: case kRightToe:
+      return Side::kRight;
+    case kLeftShoulder: case kLeftElbow: case kLeftWrist: case kLeftHand:
+    case kLeftHip: case kLeftKnee: case kLeftAnkle: case kLeftToe:
+      return Side::kLeft;
+    default:
+      return Side::kCentre;
+  }
+}
+
+cv::Scalar SideColour(Side side, double brightness) {
+  switch (side) {
+    case Side::kRight: return cv::Scalar(40, 40, 230) * brightness;
+    case Side::kLeft: return cv::Scalar(230, 120, 30) * brightness;
+    case Side::kCentre: return cv::Scalar(40, 200, 40) * brightness;
+  }
+  return {};
+}
+
+// Fixed-point drawing coordinates (4 fractional bits) so sub-pixel positions are kept.
+constexpr int kShift = 4;
+cv::Point ToFixed(double u, double v) {
+  return {static_cast<int>(std::lround(u * (1 << kShift))),
+          static_cast<int>(std::lround(v * (1 << kShift)))};
+}
+
+// Draws bones between joints whose points are `valid`; `point` maps a joint to image pixels.
+template <typename PointFn, typename ValidFn>
+void DrawSkeleton(cv::Mat& image, PointFn point, ValidFn valid, int thickness, double brightness) {
+  for (int j = 0; j < kNumJoints; ++j) {
+    int parent = kJointParent[j];
+    if (parent < 0 || !valid(j) || !valid(parent)) continue;
+    cv::Point2d a = point(j), b = point(parent);
+    cv::line(image, ToFixed(a.x, a.y), ToFixed(b.x, b.y), SideColour(JointSide(j), brightness),
+             thickness, cv::LINE_AA, kShift);
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!valid(j)) continue;
+    cv::Point2d a = point(j);
+    cv::circle(image, ToFixed(a.x, a.y), (thickness + 1) << kShift,
+               SideColour(JointSide(j), brightness), cv::FILLED, cv::LINE_AA, kShift);
+  }
+}
+
+void DrawInset(cv::Mat& image, const SkeletonPose& pose, const OverlayOptions& options) {
+  int side = static_cast<int>(std::lround(options.inset_fraction * image.rows));
+  side = std::min({side, image.cols, image.rows});
+  if (side < 16) return;
+  cv::Rect box(image.cols - side, 0, side, side);
+  cv::Mat roi = image(box);
+  roi.convertTo(roi, -1, 0.25);  // Darken the corner so the view reads on any background.
+  cv::rectangle(image, box, cv::Scalar(200, 200, 200), 1);
+
+  // Orthographic view of the root-relative skeleton, turned about the camera's vertical (y) axis.
+  const double azimuth = options.inset_azimuth_deg * M_PI / 180.0;
+  const double c = std::cos(azimuth), s = std::sin(azimuth);
+  const double px_per_mm = side / options.inset_extent_mm;
+  auto point = [&](int j) {
+    const Eigen::Vector3d& p = pose.joints_3d_mm[j];
+    double x = c * p.x() - s * p.z();
+    return cv::Point2d(box.x + side * 0.5 + x * px_per_mm, box.y + side * 0.5 + p.y() * px_per_mm);
+  };
+  // The floor: a line under the lower ankle.
+  double floor_y_mm = std::max(pose.joints_3d_mm[kLeftAnkle].y(), pose.joints_3d_mm[kRightAnkle].y());
+  int floor_v = static_cast<int>(box.y + side * 0.5 + floor_y_mm * px_per_mm);
+  if (floor_v > box.y && floor_v < box.y + side) {
+    cv::line(image, {box.x + 4, floor_v}, {box.x + side - 4, floor_v}, cv::Scalar(120, 120, 120), 1);
+  }
+  DrawSkeleton(image, point, [](int) { return true; },
+               std::max(1, side / 120), 1.0);
+}
+
+}  // namespace
+
+Status OverlayOptions::Validate() const {
+  if (!(inset_fraction >= 0.0 && inset_fraction <= 1.0)) {
+    return InvalidArgumentError("inset_fraction must be in [0, 1]");
+  }
+  if (!(inset_extent_mm > 0.0)) return InvalidArgumentError("inset_extent_mm must be positive");
+  if (!(min_confidence >= 0.0 && min_confidence <= 1.0)) {
+    return InvalidArgumentError("min_confidence must be in [0, 1]");
+  }
+  return OkStatus();
+}
+
+cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose,
+                    const std::optional<cv::Matx33d>& camera_matrix, const OverlayOptions& options) {
+  cv::Mat image = bgr.clone();
+  const int thickness = std::max(1, image.rows / 270);
+  const bool tracked = pose.state != TrackingState::kUntracked;
+
+  if (tracked && camera_matrix) {
+    // The fitted skeleton P^G projected through the pinhole camera, dim and thick, under the CNN's.
+    const cv::Matx33d& k = *camera_matrix;
+    auto project = [&](int j) {
+      const Eigen::Vector3d& p = pose.joints_3d_global_mm[j];
+      return cv::Point2d(k(0, 0) * p.x() / p.z() + k(0, 2), k(1, 1) * p.y() / p.z() + k(1, 2));
+    };
+    auto in_front = [&](int j) { return pose.joints_3d_global_mm[j].z() > 1.0; };
+    DrawSkeleton(image, project, in_front, thickness * 2 + 1, 0.55);
+  }
+  if (tracked && pose.keypoints_2d) {
+    const Keypoints2D& keypoints = *pose.keypoints_2d;
+    auto point = [&](int j) { return cv::Point2d(keypoints[j].px.x(), keypoints[j].px.y()); };
+    auto confident = [&](int j) { return keypoints[j].confidence >= options.min_confidence; };
+    DrawSkeleton(image, point, confident, thickness, 1.0);
+  }
+  if (tracked && pose.box) {
+    const BoundingBox& b = *pose.box;
+    cv::rectangle(image, ToFixed(b.x_min, b.y_min), ToFixed(b.x_max, b.y_max),
+                  cv::Scalar(0, 220, 220), 1, cv::LINE_AA, kShift);
+  }
+  if (tracked && options.inset_fraction > 0) DrawInset(image, pose, options);
+
+  const char* state = pose.state == TrackingState::kUntracked ? "untracked"
+                      : pose.state == TrackingState::kDetected ? "detected"
+                                                               : "tracked";
+  std::string label = "frame " + std::to_string(pose.frame) + "  " + state;
+  const double font_scale = std::max(0.4, image.rows / 1000.0);
+  cv::Point origin(8, static_cast<int>(8 + 22 * font_scale));
+  cv::putText(image, label, origin, cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0),
+              thickness + 2, cv::LINE_AA);
+  cv::putText(image, label, origin, cv::FONT_HERSHEY_SIMPLEX, font_scale,
+              tracked ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255), thickness, cv::LINE_AA);
+  return image;
+}
+
+}  // namespace vnect
