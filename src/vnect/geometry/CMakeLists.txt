@@ -1,0 +1,8 @@
+vnect_module(geometry
+  SOURCES camera.cc rotation.cc
+  PUBLIC_DEPS vnect_core Eigen3::Eigen
+  PRIVATE_DEPS opencv_core opencv_calib3d)
+
+vnect_test(geometry_test
+  SOURCES camera_test.cc rotation_test.cc
+  DEPS vnect_geometry opencv_core)
