@@ -1,0 +1,14 @@
+vnect_module(io
+  SOURCES
+    atomic_output_file.cc
+    jsonl.cc
+    observation_jsonl.cc
+    pose_jsonl.cc
+  PUBLIC_DEPS vnect_core nlohmann_json::nlohmann_json)
+
+vnect_test(io_test
+  SOURCES
+    atomic_output_file_test.cc
+    observation_jsonl_test.cc
+    pose_jsonl_test.cc
+  DEPS vnect_io)

@@ -1,0 +1,115 @@
+#include "vnect/io/observation_jsonl.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace vnect {
+namespace {
+
+Observation MakeObservation(int64_t frame) {
+  Observation obs;
+  obs.frame = frame;
+  obs.timestamp_us = 1000 + frame * 33'333;
+  obs.image_size = {1280, 720};
+  for (int j = 0; j < kNumJoints; ++j) {
+    obs.keypoints_2d[j] = {{100.25 + j, 200.5 - j}, j == kLeftWrist ? 0.0 : 0.5 + 0.01 * j};
+    obs.joints_3d_mm[j] = {j * 10.125, -j * 3.5, frame + 0.001 * j};
+  }
+  return obs;
+}
+
+std::string WriteFile(const std::string& name, const std::string& content) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path) << content;
+  return path;
+}
+
+std::string Line(const Observation& obs) {
+  std::ostringstream out;
+  WriteObservationLine(obs, out);
+  return out.str();
+}
+
+TEST(ObservationJsonl, RoundTrips) {
+  const std::string path = WriteFile("obs_ok.jsonl", Line(MakeObservation(0)) + "\n" +
+                                                         Line(MakeObservation(2)));
+  const auto read = ReadObservations(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  ASSERT_EQ(read->size(), 2u);  // The blank line is skipped.
+  const Observation expected = MakeObservation(2);
+  const Observation& got = (*read)[1];
+  EXPECT_EQ(got.frame, 2);
+  EXPECT_EQ(got.timestamp_us, expected.timestamp_us);
+  EXPECT_EQ(got.image_size, expected.image_size);
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_NEAR((got.keypoints_2d[j].px - expected.keypoints_2d[j].px).norm(), 0.0, 1e-9);
+    EXPECT_DOUBLE_EQ(got.keypoints_2d[j].confidence, expected.keypoints_2d[j].confidence);
+    EXPECT_NEAR((got.joints_3d_mm[j] - expected.joints_3d_mm[j]).norm(), 0.0, 1e-9);
+  }
+}
+
+// Each bad line must give an error naming the file, the line number and the field.
+struct BadCase {
+  std::string name;
+  std::string second_line;
+  std::string expected;  // Substring of the message after "file:2: ".
+};
+
+class ObservationJsonlBadInput : public testing::TestWithParam<BadCase> {};
+
+TEST_P(ObservationJsonlBadInput, ReportsFileLineAndField) {
+  const BadCase& c = GetParam();
+  const std::string path = WriteFile("obs_" + c.name + ".jsonl", Line(MakeObservation(0)) +
+                                                                    c.second_line + "\n");
+  const auto read = ReadObservations(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.status().code(), StatusCode::kInvalidArgument);
+  const std::string& message = read.status().message();
+  EXPECT_NE(message.find(path + ":2: "), std::string::npos) << message;
+  EXPECT_NE(message.find(c.expected), std::string::npos) << message;
+}
+
+std::string Edited(const std::string& from, const std::string& to) {
+  std::string line = Line(MakeObservation(1));
+  line.pop_back();
+  const size_t at = line.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return line.replace(at, from.size(), to);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ObservationJsonlBadInput,
+    testing::Values(
+        BadCase{"malformed", R"({"frame": 1, "timestamp_us": )", "not valid JSON"},
+        BadCase{"not_object", "[1, 2]", "expected a JSON object"},
+        BadCase{"missing_field", Edited("\"frame\":1,", ""), "field 'frame': missing"},
+        BadCase{"joint_count", Edited("[[100.25", "[[1,2,0.5],[100.25"),
+                "field 'keypoints_2d': expected 21 joints, got 22"},
+        BadCase{"nan", Edited("[[0.0,0.0,1.0]", "[[NaN,0.0,1.0]"),
+                "field 'joints_3d[0][0]': not a finite number (NaN)"},
+        BadCase{"inf", Edited("[[0.0,0.0,1.0]", "[[0.0,-Infinity,1.0]"),
+                "field 'joints_3d[0][1]': not a finite number"},
+        BadCase{"overflow", Edited("[[0.0,0.0,1.0]", "[[0.0,1e999,1.0]"),
+                "number overflow parsing '1e999'"},
+        BadCase{"conf", Edited("[100.25,200.5,0.5]", "[100.25,200.5,1.5]"),
+                "field 'keypoints_2d[0][2]': confidence 1.5"},
+        BadCase{"string", Edited("[100.25,200.5,0.5]", "[\"x\",200.5,0.5]"),
+                "field 'keypoints_2d[0][0]': expected a number"},
+        BadCase{"image_size", Edited("[1280,720]", "[1280]"), "field 'image_size'"},
+        BadCase{"timestamp", Edited("\"timestamp_us\":34333", "\"timestamp_us\":1000"),
+                "field 'timestamp_us': 1000 does not increase"},
+        BadCase{"frame", Edited("\"frame\":1", "\"frame\":0"), "field 'frame': 0 does not increase"}),
+    [](const testing::TestParamInfo<BadCase>& info) { return info.param.name; });
+
+TEST(ObservationJsonl, MissingFileIsNotFound) {
+  const auto read = ReadObservations("/nonexistent/obs.jsonl");
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.status().code(), StatusCode::kNotFound);
+}
+
+}  // namespace
+}  // namespace vnect
