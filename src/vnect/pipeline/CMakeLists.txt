@@ -1,0 +1,8 @@
+# The per-frame pipeline: source → regressor → back end → sinks; the only module with threads.
+vnect_module(pipeline
+  SOURCES latency_stats.cc pipeline.cc
+  PUBLIC_DEPS vnect_core vnect_video vnect_regressor Threads::Threads)
+
+vnect_test(pipeline_test
+  SOURCES bounded_queue_test.cc pipeline_test.cc
+  DEPS vnect_pipeline)
