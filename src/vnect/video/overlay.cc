@@ -35,11 +35,12 @@ cv::Scalar SideColour(Side side, double brightness) {
   return {};
 }
 
-// Fixed-point drawing coordinates (4 fractional bits) so sub-pixel positions are kept.
+// Fixed-point drawing coordinates (4 fractional bits) so sub-pixel positions are kept. The
+// project's pixel centres are at +0.5 (core/observation.h), OpenCV's drawing puts them at integers.
 constexpr int kShift = 4;
 cv::Point ToFixed(double u, double v) {
-  return {static_cast<int>(std::lround(u * (1 << kShift))),
-          static_cast<int>(std::lround(v * (1 << kShift)))};
+  return {static_cast<int>(std::lround((u - 0.5) * (1 << kShift))),
+          static_cast<int>(std::lround((v - 0.5) * (1 << kShift)))};
 }
 
 // Draws bones between joints whose points are `valid`; `point` maps a joint to image pixels.
