@@ -1,0 +1,7 @@
+vnect_module(skeleton
+  SOURCES skeleton.cc kinematics.cc skeleton_calibrator.cc
+  PUBLIC_DEPS vnect_core vnect_geometry Eigen3::Eigen)
+
+vnect_test(skeleton_test
+  SOURCES skeleton_test.cc kinematics_test.cc skeleton_calibrator_test.cc
+  DEPS vnect_skeleton vnect_geometry)
