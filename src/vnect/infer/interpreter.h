@@ -16,8 +16,8 @@ struct TensorInfo {
 };
 
 struct InterpreterOptions {
-  int num_threads = 1;          // Worker threads for the XNNPACK backend, >= 1.
-  bool use_reference = false;   // Run the plain reference ops instead of XNNPACK (slow; for tests).
+  int num_threads = 1;         // Worker threads for the XNNPACK backend, >= 1.
+  bool use_reference = false;  // Run the plain reference ops instead of XNNPACK (slow; for tests).
   Status Validate() const;
 };
 
