@@ -5,5 +5,5 @@ vnect_module(infer
   PRIVATE_DEPS vnect_xnnpack)
 
 vnect_test(infer_test
-  SOURCES interpreter_test.cc
+  SOURCES interpreter_test.cc executor_test.cc tflite_reader_test.cc
   DEPS vnect_infer)

@@ -1,5 +1,7 @@
 #include "vnect/infer/interpreter.h"
 
+#include <algorithm>
+
 #include "vnect/infer/executor.h"
 #include "vnect/infer/tflite_reader.h"
 
@@ -62,6 +64,22 @@ Status InterpreterOptions::Validate() const {
     return InvalidArgumentError("num_threads must be in [1, " + std::to_string(kMaxThreads) +
                                 "], got " + std::to_string(num_threads));
   }
+  return OkStatus();
+}
+
+Status Interpreter::SetInput(int index, std::span<const float> values) {
+  if (index < 0 || index >= static_cast<int>(inputs().size())) {
+    return InvalidArgumentError("input index " + std::to_string(index) +
+                                " out of range; the model has " + std::to_string(inputs().size()) +
+                                " inputs");
+  }
+  const TensorInfo& info = inputs()[index];
+  if (values.size() != info.num_elements()) {
+    return InvalidArgumentError("input '" + info.name + "' " + ShapeString(info.shape) + " takes " +
+                                std::to_string(info.num_elements()) + " floats, got " +
+                                std::to_string(values.size()));
+  }
+  std::copy(values.begin(), values.end(), input_data(index));
   return OkStatus();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ class Interpreter {
   // Buffers of inputs()[i].num_elements() floats, valid for the Interpreter's lifetime.
   virtual float* input_data(int index) = 0;
   virtual const float* output_data(int index) const = 0;
+
+  // Copies `values` into input `index`: kInvalidArgument (naming the tensor and both sizes) unless
+  // there are exactly inputs()[index].num_elements() of them, or the index is out of range.
+  Status SetInput(int index, std::span<const float> values);
 
   // Index of the output called `name`, or kNotFound listing the names there are.
   StatusOr<int> FindOutput(const std::string& name) const;
