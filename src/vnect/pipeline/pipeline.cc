@@ -142,7 +142,7 @@ Status Pipeline::Run(FrameSource& source, const Sink& sink, PipelineSummary* sum
   BoundedQueue<DecodedFrame> frames(options_.frame_queue_capacity);
   BoundedQueue<ProcessedFrame> results(options_.result_queue_capacity);
   FirstError error;
-  std::atomic<int64_t> dropped{0};
+  dropped_frames_.store(0);
   const bool live = source.live();
   const auto run_start = std::chrono::steady_clock::now();
 
@@ -163,7 +163,7 @@ Status Pipeline::Run(FrameSource& source, const Sink& sink, PipelineSummary* sum
       if (live) {
         int discarded = frames.PushDroppingOldest(std::move(item));
         if (discarded < 0) break;
-        dropped += discarded;
+        dropped_frames_ += discarded;
       } else if (!frames.Push(std::move(item))) {
         break;
       }
@@ -220,7 +220,7 @@ Status Pipeline::Run(FrameSource& source, const Sink& sink, PipelineSummary* sum
   if (!error.Get().ok()) stop_all();
   decoder.join();
   processor.join();
-  summary->dropped_frames = dropped.load();
+  summary->dropped_frames = dropped_frames_.load();
   summary->losses = losses_;
   summary->wall_us = std::chrono::duration_cast<std::chrono::microseconds>(
                          std::chrono::steady_clock::now() - run_start)

@@ -79,6 +79,9 @@ class Pipeline {
   // Thread-safe (and async-signal-safe): the run finishes the frames in flight and returns OK.
   void RequestStop() { stop_requested_.store(true); }
 
+  // Frames dropped so far in the current run (live sources); thread-safe, for progress lines.
+  int64_t dropped_frames() const { return dropped_frames_.load(); }
+
   const PoseRegressor& regressor() const { return *regressor_; }
 
  private:
@@ -93,6 +96,7 @@ class Pipeline {
   std::unique_ptr<PoseRegressor> regressor_;
   std::unique_ptr<PoseBackEnd> back_end_;
   std::atomic<bool> stop_requested_{false};
+  std::atomic<int64_t> dropped_frames_{0};
   bool tracking_ = false;  // The previous frame had a skeleton.
   int64_t losses_ = 0;
 };
