@@ -47,6 +47,22 @@ cv::Mat ToBgr8(const cv::Mat& image) {
   return bgr;
 }
 
+// Scales `image` to fit `size` keeping its aspect ratio, centred on black: a sequence of photos
+// of different sizes becomes a stream of one size, as a camera would give.
+cv::Mat Letterbox(const cv::Mat& image, cv::Size size) {
+  const double scale = std::min(static_cast<double>(size.width) / image.cols,
+                                static_cast<double>(size.height) / image.rows);
+  cv::Size scaled(std::max(1, static_cast<int>(std::lround(image.cols * scale))),
+                  std::max(1, static_cast<int>(std::lround(image.rows * scale))));
+  scaled.width = std::min(scaled.width, size.width);
+  scaled.height = std::min(scaled.height, size.height);
+  cv::Mat canvas(size, CV_8UC3, cv::Scalar(0, 0, 0));
+  cv::Rect target((size.width - scaled.width) / 2, (size.height - scaled.height) / 2, scaled.width,
+                  scaled.height);
+  cv::resize(image, canvas(target), scaled, 0, 0, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return canvas;
+}
+
 int64_t SteadyMicros() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
@@ -128,6 +144,7 @@ class ImageSequenceSource : public FrameSource {
     }
     bgr = ToBgr8(image);
     if (frame_size_.empty()) frame_size_ = bgr.size();
+    if (bgr.size() != frame_size_) bgr = Letterbox(bgr, frame_size_);
     return true;
   }
 

@@ -96,7 +96,8 @@ class FrameSource {
 };
 
 // Opens `input`: a video file, a camera index ("0"), a folder of images, a glob ("dir/*.png"),
-// an image file, or a URL (rtsp://, http://, https://). Errors: kNotFound (missing file or
+// an image file, or a URL (rtsp://, http://, https://). Images of a sequence that differ in size
+// from its first are letterboxed onto the first's size (a stream has one size). Errors: kNotFound (missing file or
 // camera, glob matching nothing), kInvalidArgument (not a video or image), kOutOfRange (no frames,
 // or --start past the end), kUnavailable (a URL that does not answer).
 StatusOr<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input,

@@ -129,6 +129,21 @@ TEST(FrameSource, ImageFolderListsOnlyImages) {
   EXPECT_EQ(frames[1].bgr.at<cv::Vec3b>(0, 0), cv::Vec3b(1, 2, 3));
 }
 
+TEST(FrameSource, ImagesOfOtherSizesAreLetterboxedOntoTheFirst) {
+  fs::path dir = TempDir("sizes");
+  cv::imwrite((dir / "a.png").string(), cv::Mat(40, 60, CV_8UC3, cv::Scalar(10, 10, 10)));
+  // Twice as wide, same height: scaled by 1/2 to 60×20, with black bands above and below.
+  cv::imwrite((dir / "b.png").string(), cv::Mat(40, 120, CV_8UC3, cv::Scalar(200, 200, 200)));
+  auto source = OpenFrameSource(dir.string(), {});
+  ASSERT_TRUE(source.ok()) << source.status().ToString();
+  std::vector<Frame> frames = ReadAll(**source);
+  ASSERT_EQ(frames.size(), 2u);
+  ASSERT_EQ(frames[1].bgr.size(), cv::Size(60, 40));
+  EXPECT_EQ(frames[1].bgr.at<cv::Vec3b>(2, 30), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(frames[1].bgr.at<cv::Vec3b>(20, 30), cv::Vec3b(200, 200, 200));
+  EXPECT_EQ(frames[1].bgr.at<cv::Vec3b>(37, 30), cv::Vec3b(0, 0, 0));
+}
+
 TEST(FrameSource, MissingFileIsNotFound) {
   auto source = OpenFrameSource("/no/such/video.mp4", {});
   ASSERT_FALSE(source.ok());
