@@ -1,7 +1,9 @@
 vnect_module(io
   SOURCES
     atomic_output_file.cc
+    bvh_reader.cc
     jsonl.cc
+    mocap_clip.cc
     observation_jsonl.cc
     pose_jsonl.cc
   PUBLIC_DEPS vnect_core nlohmann_json::nlohmann_json)
@@ -9,6 +11,8 @@ vnect_module(io
 vnect_test(io_test
   SOURCES
     atomic_output_file_test.cc
+    bvh_reader_test.cc
+    mocap_clip_test.cc
     observation_jsonl_test.cc
     pose_jsonl_test.cc
   DEPS vnect_io)
