@@ -54,7 +54,8 @@ Eigen::Matrix3d MinimalRotation(const Eigen::Vector3d& a, const Eigen::Vector3d&
 }  // namespace
 
 JointRotations AlignToPositions(const Skeleton& skeleton, const Joints3D& joints_mm,
-                                const std::array<bool, kNumJoints>& present) {
+                                const std::array<bool, kNumJoints>& present,
+                                const JointRotations* reference) {
   const JointChildren& children = Children();
   JointRotations local = IdentityRotations();
   JointRotations global = IdentityRotations();
@@ -75,12 +76,14 @@ JointRotations AlignToPositions(const Skeleton& skeleton, const Joints3D& joints
       ++usable;
       last_child = c;
     }
-    Eigen::Matrix3d g = parent_global;
+    const Eigen::Matrix3d reference_global =
+        reference == nullptr ? parent_global : Eigen::Matrix3d(parent_global * (*reference)[j]);
+    Eigen::Matrix3d g = reference_global;
     if (usable == 1) {
-      // Aligns the one bone with the least rotation relative to the parent's frame.
-      const Eigen::Vector3d in_parent =
-          parent_global.transpose() * (joints_mm[last_child] - joints_mm[j]);
-      g = parent_global * MinimalRotation(skeleton.rest_offset(last_child), in_parent);
+      // Turns the reference orientation by the least rotation that aligns the one bone.
+      g = MinimalRotation(reference_global * skeleton.rest_offset(last_child),
+                          joints_mm[last_child] - joints_mm[j]) *
+          reference_global;
     } else if (usable > 1) {
       // Kabsch: the rotation R maximising sum (R o_c) . q_c, with H = sum o_c q_c^T = U S V^T.
       Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);

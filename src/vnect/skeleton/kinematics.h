@@ -27,10 +27,15 @@ Joints3D ForwardKinematics(const Skeleton& skeleton, const JointRotations& rotat
 // global; only differences are used), parents first. A joint with one child gets the smallest
 // rotation (no twist) that aligns that child's bone; a joint with several children (pelvis, neck)
 // gets the weighted least-squares rotation of its rigid group (Kabsch). Bones whose end joints are
-// not `present` are skipped; a joint with no usable child keeps its parent's orientation.
-// The closed-form first-frame initialisation of the fitter.
+// not `present` are skipped; a joint with no usable child keeps its reference orientation.
+// With `reference` (local rotations, e.g. a previous solution), a one-child joint turns its
+// reference orientation by the smallest rotation that aligns the bone, so the unobservable twist
+// about the bone stays the reference's; without, the reference is the rest pose.
+// The closed-form first-frame initialisation of the fitter, and the projection of filtered
+// positions back onto the skeleton.
 JointRotations AlignToPositions(const Skeleton& skeleton, const Joints3D& joints_mm,
-                                const std::array<bool, kNumJoints>& present);
+                                const std::array<bool, kNumJoints>& present,
+                                const JointRotations* reference = nullptr);
 
 // The children of each joint in the tree, in joint-id order.
 struct JointChildren {

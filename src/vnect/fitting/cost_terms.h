@@ -1,0 +1,124 @@
+#pragma once
+
+#include <array>
+
+#include <ceres/sized_cost_function.h>
+#include <Eigen/Core>
+
+#include "vnect/core/joints.h"
+#include "vnect/core/observation.h"
+#include "vnect/fitting/pose_model.h"
+#include "vnect/geometry/camera.h"
+
+namespace vnect::fitting {
+
+// The per-frame measurements the energy of paper §4.2 compares P^G(θ, d) with.
+struct FitTarget {
+  // Retargeted P^L_t: root-relative, camera-aligned axes, mm.
+  Joints3D joints_3d_mm{};
+  // Per-joint weight of the 3D term (the joint's confidence; 0 drops the joint).
+  std::array<double, kNumJoints> joints_3d_weight{};
+  // K_t with lens distortion removed, pixels.
+  std::array<Eigen::Vector2d, kNumJoints> keypoints_px{};
+  // Per-joint weight of the 2D term (the keypoint's confidence; 0 drops the joint).
+  std::array<double, kNumJoints> keypoints_weight{};
+};
+
+// The fitted poses of the frames before, for the temporal terms.
+struct TemporalTarget {
+  bool has_previous = false;         // P^G_{t−1} is known.
+  bool has_before_previous = false;  // P^G_{t−2} is known (implies has_previous).
+  Joints3D previous_mm{};            // P^G_{t−1}, camera space.
+  Joints3D before_previous_mm{};     // P^G_{t−2}.
+  // Δt_t / Δt_{t−1}: 1 at a constant frame rate, 2 when one frame is missing.
+  double dt_ratio = 1.0;
+};
+
+// Every term is a Ceres cost function of the one parameter block x (pose_model.h) with an analytic
+// Jacobian. Residuals are scaled by sqrt(weight · confidence), so that Ceres' cost 1/2 Σ r² is half
+// the paper's weighted energy. Weights can be changed between solves (set_weight); the targets are
+// read through pointers at every evaluation, so one Problem is reused for every frame.
+
+// E_IK = Σ_j c_j ‖(P^G_j − d) − P^L_j‖² (mm²).
+class IkCost final : public ceres::SizedCostFunction<3 * kNumJoints, kNumPoseParams> {
+ public:
+  IkCost(PoseModel* model, const FitTarget* target, double weight)
+      : model_(model), target_(target), weight_(weight) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+  void set_weight(double weight) { weight_ = weight; }
+
+ private:
+  PoseModel* model_;
+  const FitTarget* target_;
+  double weight_;
+};
+
+// E_proj = Σ_j c_j ‖Π(P^G_j) − K_j‖² (px²), Π the pinhole projection. Fails the evaluation (so
+// Ceres shrinks its step) if a joint would lie less than 1 mm in front of the camera.
+class ProjectionCost final : public ceres::SizedCostFunction<2 * kNumJoints, kNumPoseParams> {
+ public:
+  ProjectionCost(PoseModel* model, const PinholeCamera* camera, const FitTarget* target,
+                 double weight)
+      : model_(model), camera_(camera), target_(target), weight_(weight) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+  void set_weight(double weight) { weight_ = weight; }
+
+ private:
+  PoseModel* model_;
+  const PinholeCamera* camera_;
+  const FitTarget* target_;
+  double weight_;
+};
+
+// E_smooth = Σ_j ‖P^G_j,t − P^G_j,t−1 − ρ (P^G_j,t−1 − P^G_j,t−2)‖² (mm²): the acceleration, as
+// the deviation from constant-velocity motion (ρ = Δt_t / Δt_t−1 handles missing frames).
+// Zero until two previous frames exist.
+class SmoothnessCost final : public ceres::SizedCostFunction<3 * kNumJoints, kNumPoseParams> {
+ public:
+  SmoothnessCost(PoseModel* model, const TemporalTarget* temporal, double weight)
+      : model_(model), temporal_(temporal), weight_(weight) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+  void set_weight(double weight) { weight_ = weight; }
+
+ private:
+  PoseModel* model_;
+  const TemporalTarget* temporal_;
+  double weight_;
+};
+
+// E_depth = Σ_j ‖(z_j,t − z_j,t−1) / ρ‖² (mm²): the z-velocity per frame interval. Zero until a
+// previous frame exists.
+class DepthCost final : public ceres::SizedCostFunction<kNumJoints, kNumPoseParams> {
+ public:
+  DepthCost(PoseModel* model, const TemporalTarget* temporal, double weight)
+      : model_(model), temporal_(temporal), weight_(weight) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+  void set_weight(double weight) { weight_ = weight; }
+
+ private:
+  PoseModel* model_;
+  const TemporalTarget* temporal_;
+  double weight_;
+};
+
+// E_rot = Σ_j ‖ω_j‖² (rad²): how far each joint turns from its reference (the previous frame's
+// rotation). Not in the paper: joint positions do not determine a bone's twist, and this small
+// prior pins those unobservable directions to the previous frame instead of letting them drift,
+// so joint angles (and BVH channels) stay continuous.
+class RotationPriorCost final
+    : public ceres::SizedCostFunction<3 * kNumRotatedJoints, kNumPoseParams> {
+ public:
+  explicit RotationPriorCost(double weight) : weight_(weight) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+  void set_weight(double weight) { weight_ = weight; }
+
+ private:
+  double weight_;
+};
+
+}  // namespace vnect::fitting

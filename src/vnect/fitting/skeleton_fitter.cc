@@ -1,0 +1,166 @@
+#include "vnect/fitting/skeleton_fitter.h"
+
+#include <cstdio>
+
+#include "vnect/core/stopwatch.h"
+#include "vnect/fitting/root_solver.h"
+
+namespace vnect::fitting {
+
+Status SkeletonFitterOptions::Validate() const {
+  for (double w : {ik_weight, projection_weight, smoothness_weight, depth_weight,
+                   rotation_prior_weight}) {
+    if (!(w >= 0.0) || !std::isfinite(w)) {
+      return InvalidArgumentError("fitter weights must be finite and >= 0");
+    }
+  }
+  if (ik_weight + projection_weight <= 0.0) {
+    return InvalidArgumentError("fitter needs ik_weight or projection_weight > 0");
+  }
+  if (max_iterations <= 0) return InvalidArgumentError("fitter max_iterations must be > 0");
+  if (!(function_tolerance > 0.0)) {
+    return InvalidArgumentError("fitter function_tolerance must be > 0");
+  }
+  if (max_gap_us <= 0) return InvalidArgumentError("fitter max_gap_us must be > 0");
+  return OkStatus();
+}
+
+std::string FitSummary::BriefReport() const {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer),
+                "%s LM %d it, E %.1f (ik %.3g proj %.3g smooth %.3g depth %.3g rot %.3g), %s, %lld us",
+                initialized ? "init" : "warm", iterations, total_cost, ik_cost, projection_cost,
+                smoothness_cost, depth_cost, rotation_prior_cost, termination.c_str(),
+                static_cast<long long>(time_us));
+  return buffer;
+}
+
+namespace {
+
+ceres::Problem::Options ProblemOptions() {
+  ceres::Problem::Options options;
+  // The cost functions are members of the fitter.
+  options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  options.enable_fast_removal = false;
+  return options;
+}
+
+}  // namespace
+
+StatusOr<std::unique_ptr<SkeletonFitter>> SkeletonFitter::Create(
+    const Skeleton& skeleton, const PinholeCamera& camera, const SkeletonFitterOptions& options) {
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  return std::unique_ptr<SkeletonFitter>(new SkeletonFitter(skeleton, camera, options));
+}
+
+SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& camera,
+                               const SkeletonFitterOptions& options)
+    : options_(options),
+      camera_(camera),
+      model_(skeleton),
+      ik_cost_(&model_, &target_, options.ik_weight),
+      projection_cost_(&model_, &camera_, &target_, options.projection_weight),
+      smoothness_cost_(&model_, &temporal_, options.smoothness_weight),
+      depth_cost_(&model_, &temporal_, options.depth_weight),
+      rotation_prior_cost_(options.rotation_prior_weight),
+      problem_(ProblemOptions()) {
+  x_.setZero();
+  for (ceres::CostFunction* term : std::initializer_list<ceres::CostFunction*>{
+           &ik_cost_, &projection_cost_, &smoothness_cost_, &depth_cost_, &rotation_prior_cost_}) {
+    problem_.AddResidualBlock(term, nullptr, x_.data());
+  }
+  solver_options_.minimizer_type = ceres::TRUST_REGION;
+  solver_options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  // 51 parameters, about 250 residuals: a dense normal-equations solve is the cheapest.
+  solver_options_.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  solver_options_.max_num_iterations = options.max_iterations;
+  solver_options_.function_tolerance = options.function_tolerance;
+  solver_options_.num_threads = 1;
+  solver_options_.logging_type = ceres::SILENT;
+  solver_options_.minimizer_progress_to_stdout = false;
+  previous_rotations_ = IdentityRotations();
+}
+
+void SkeletonFitter::Reset() {
+  has_previous_ = false;
+  previous_dt_us_ = 0;
+  temporal_ = TemporalTarget();
+}
+
+void SkeletonFitter::SetSkeleton(const Skeleton& skeleton) {
+  model_.SetSkeleton(skeleton);
+  Reset();
+}
+
+double SkeletonFitter::TermCost(const ceres::CostFunction& term) {
+  std::vector<double> residuals(term.num_residuals());
+  const double* parameters[] = {x_.data()};
+  if (!term.Evaluate(parameters, residuals.data(), nullptr)) return 0.0;
+  double sum = 0.0;
+  for (double r : residuals) sum += r * r;
+  return sum;
+}
+
+StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timestamp_us) {
+  const Stopwatch stopwatch;
+  FitSummary summary;
+  target_ = target;
+
+  // Temporal context: a gap (or a non-increasing timestamp) ends it.
+  const int64_t dt_us = timestamp_us - previous_timestamp_us_;
+  if (has_previous_ && (dt_us <= 0 || dt_us > options_.max_gap_us)) Reset();
+
+  if (!has_previous_) {
+    std::array<bool, kNumJoints> present;
+    for (int j = 0; j < kNumJoints; ++j) present[j] = target.joints_3d_weight[j] > 0.0;
+    const JointRotations rotations = AlignToPositions(model_.skeleton(), target.joints_3d_mm, present);
+    const Joints3D relative = ForwardKinematics(model_.skeleton(), rotations, Eigen::Vector3d::Zero());
+    VNECT_ASSIGN_OR_RETURN(const Eigen::Vector3d root,
+                           SolveRootPosition(camera_, relative, target.keypoints_px,
+                                             target.keypoints_weight));
+    model_.SetReference(rotations);
+    x_.setZero();
+    x_.head<3>() = root;
+    summary.initialized = true;
+  } else {
+    temporal_.dt_ratio =
+        previous_dt_us_ > 0 ? static_cast<double>(dt_us) / static_cast<double>(previous_dt_us_) : 1.0;
+    model_.SetReference(previous_rotations_);
+    x_.tail<3 * kNumRotatedJoints>().setZero();  // x_'s root is the previous frame's.
+  }
+
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(solver_options_, &problem_, &ceres_summary);
+  summary.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary.termination = ceres::TerminationTypeToString(ceres_summary.termination_type);
+
+  FitResult result;
+  result.rotations = model_.Rotations(x_.data());
+  result.root_in_cam = x_.head<3>();
+  result.joints_3d_global_mm = model_.Positions(x_.data());
+  summary.ik_cost = TermCost(ik_cost_);
+  summary.projection_cost = TermCost(projection_cost_);
+  summary.smoothness_cost = TermCost(smoothness_cost_);
+  summary.depth_cost = TermCost(depth_cost_);
+  summary.rotation_prior_cost = TermCost(rotation_prior_cost_);
+  summary.total_cost = summary.ik_cost + summary.projection_cost + summary.smoothness_cost +
+                       summary.depth_cost + summary.rotation_prior_cost;
+
+  // History for the next frame.
+  if (has_previous_) {
+    temporal_.before_previous_mm = temporal_.previous_mm;
+    temporal_.has_before_previous = true;
+    previous_dt_us_ = dt_us;
+  }
+  temporal_.previous_mm = result.joints_3d_global_mm;
+  temporal_.has_previous = true;
+  has_previous_ = true;
+  previous_timestamp_us_ = timestamp_us;
+  previous_rotations_ = result.rotations;
+
+  summary.time_us = stopwatch.ElapsedMicros();
+  result.summary = summary;
+  return result;
+}
+
+}  // namespace vnect::fitting

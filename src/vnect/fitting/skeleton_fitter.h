@@ -1,0 +1,115 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+#include <Eigen/Core>
+
+#include "vnect/core/status.h"
+#include "vnect/fitting/cost_terms.h"
+#include "vnect/fitting/pose_model.h"
+#include "vnect/geometry/camera.h"
+#include "vnect/skeleton/kinematics.h"
+#include "vnect/skeleton/skeleton.h"
+
+namespace vnect::fitting {
+
+struct SkeletonFitterOptions {
+  // Weights of E_total = ω_IK E_IK + ω_proj E_proj + ω_smooth E_smooth + ω_depth E_depth (paper
+  // §4.2: 1, 44, 0.07, 0.11), with E_IK, E_smooth, E_depth in mm² and E_proj in px². >= 0.
+  double ik_weight = 1.0;
+  double projection_weight = 44.0;
+  double smoothness_weight = 0.07;
+  double depth_weight = 0.11;
+  // Weight of the rotation prior (cost_terms.h, not in the paper), mm² per rad². >= 0. Small enough
+  // that a 0.1 rad turn costs less than a 1 mm position error of one joint.
+  double rotation_prior_weight = 100.0;
+  // Levenberg–Marquardt iterations per frame; > 0. Warm-started frames converge in a few.
+  int max_iterations = 10;
+  // Relative cost decrease below which a solve stops (Ceres' function_tolerance); > 0.
+  double function_tolerance = 1e-7;
+  // A timestamp gap longer than this ends the temporal terms and re-initialises from closed form,
+  // µs; > 0.
+  int64_t max_gap_us = 500'000;
+
+  Status Validate() const;
+};
+
+// How the fit of one frame went (Ceres' Summary in small, STYLE.md rule 4).
+struct FitSummary {
+  bool initialized = false;  // This frame started from the closed-form initialisation.
+  int iterations = 0;        // Levenberg–Marquardt iterations.
+  // The weighted energy terms at the solution (ω · E, in the units of SkeletonFitterOptions).
+  double ik_cost = 0.0;
+  double projection_cost = 0.0;
+  double smoothness_cost = 0.0;
+  double depth_cost = 0.0;
+  double rotation_prior_cost = 0.0;
+  double total_cost = 0.0;
+  std::string termination;  // Ceres' termination type, e.g. "CONVERGENCE".
+  int64_t time_us = 0;      // Wall time of Fit().
+
+  // "init LM 4 it, E 1234.5 (ik 1.0e+02 proj ... ), CONVERGENCE, 210 us".
+  std::string BriefReport() const;
+};
+
+struct FitResult {
+  JointRotations rotations;               // θ_t (skeleton/kinematics.h).
+  Eigen::Vector3d root_in_cam;            // d_t, mm.
+  Joints3D joints_3d_global_mm;           // P^G_t(θ_t, d_t), camera space, mm.
+  FitSummary summary;
+};
+
+// The kinematic skeleton fit of paper §4.2: per frame, Levenberg–Marquardt (Ceres) over the joint
+// rotations θ and the root position d minimising E_total. The first frame (and the first after
+// Reset() or a gap) starts from a closed-form pose: rotations aligning the skeleton's bones with
+// P^L (AlignToPositions) and the root that best re-projects them (SolveRootPosition); later frames
+// warm-start from the previous solution and add the temporal terms. One Ceres Problem is built at
+// construction and reused every frame. Thread-compatible.
+class SkeletonFitter {
+ public:
+  static StatusOr<std::unique_ptr<SkeletonFitter>> Create(const Skeleton& skeleton,
+                                                          const PinholeCamera& camera,
+                                                          const SkeletonFitterOptions& options);
+
+  // Fits frame `timestamp_us` (strictly increasing between Reset()s). Fails, keeping no state,
+  // when the target cannot be initialised (fewer than 2 keypoints, root behind the camera); the
+  // next frame then initialises again.
+  StatusOr<FitResult> Fit(const FitTarget& target, int64_t timestamp_us);
+
+  // Forgets the previous frames: the next Fit() initialises afresh.
+  void Reset();
+  // Replaces the skeleton (e.g. after calibration) and resets.
+  void SetSkeleton(const Skeleton& skeleton);
+  const Skeleton& skeleton() const { return model_.skeleton(); }
+
+ private:
+  SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& camera,
+                 const SkeletonFitterOptions& options);
+  // Weighted energy of one term at x_.
+  double TermCost(const ceres::CostFunction& term);
+
+  SkeletonFitterOptions options_;
+  PinholeCamera camera_;
+  PoseModel model_;
+  FitTarget target_;
+  TemporalTarget temporal_;
+  IkCost ik_cost_;
+  ProjectionCost projection_cost_;
+  SmoothnessCost smoothness_cost_;
+  DepthCost depth_cost_;
+  RotationPriorCost rotation_prior_cost_;
+  ceres::Problem problem_;
+  ceres::Solver::Options solver_options_;
+  PoseParams x_;
+
+  bool has_previous_ = false;
+  int64_t previous_timestamp_us_ = 0;
+  int64_t previous_dt_us_ = 0;  // 0 until two frames have been fitted.
+  JointRotations previous_rotations_;
+};
+
+}  // namespace vnect::fitting

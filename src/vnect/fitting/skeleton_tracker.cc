@@ -1,0 +1,213 @@
+#include "vnect/fitting/skeleton_tracker.h"
+
+#include <cmath>
+
+#include "vnect/core/stopwatch.h"
+#include "vnect/fitting/retarget.h"
+#include "vnect/skeleton/kinematics.h"
+
+namespace vnect {
+
+Status SkeletonTrackerOptions::Validate() const {
+  if (!(vertical_fov_deg > 0.0 && vertical_fov_deg < 180.0)) {
+    return InvalidArgumentError("vertical_fov_deg must be in (0, 180)");
+  }
+  if (!(person_height_mm > 0.0 && person_height_mm < 5000.0)) {
+    return InvalidArgumentError("person_height_mm must be in (0, 5000)");
+  }
+  if (calibration_frames < 0) return InvalidArgumentError("calibration_frames must be >= 0");
+  if (min_joints < 2 || min_joints > kNumJoints) {
+    return InvalidArgumentError("min_joints must be in [2, 21]");
+  }
+  if (max_gap_us <= 0) return InvalidArgumentError("max_gap_us must be > 0");
+  VNECT_RETURN_IF_ERROR(keypoints_filter.Validate().WithContext("keypoints_filter"));
+  VNECT_RETURN_IF_ERROR(local_filter.Validate().WithContext("local_filter"));
+  VNECT_RETURN_IF_ERROR(global_filter.Validate().WithContext("global_filter"));
+  return fitter.Validate();
+}
+
+StatusOr<std::unique_ptr<SkeletonTracker>> SkeletonTracker::Create(
+    const SkeletonTrackerOptions& options) {
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  Skeleton skeleton = Skeleton::Normalized();
+  if (options.skeleton.has_value()) {
+    skeleton = *options.skeleton;
+  } else {
+    VNECT_ASSIGN_OR_RETURN(skeleton, Skeleton::Default(options.person_height_mm));
+  }
+  std::unique_ptr<SkeletonTracker> tracker(new SkeletonTracker(options, skeleton));
+  if (options.camera.has_value()) {
+    VNECT_ASSIGN_OR_RETURN(tracker->fitter_,
+                           fitting::SkeletonFitter::Create(skeleton, *options.camera, options.fitter));
+  }
+  return tracker;
+}
+
+SkeletonTracker::SkeletonTracker(const SkeletonTrackerOptions& options, const Skeleton& skeleton)
+    : options_(options),
+      skeleton_(skeleton),
+      camera_(options.camera),
+      keypoints_filter_(options.keypoints_filter),
+      local_filter_(options.local_filter),
+      global_filter_(options.global_filter) {
+  options_.fitter.max_gap_us = options.max_gap_us;
+  if (options.calibration_frames > 0) calibrator_.emplace(skeleton);
+}
+
+void SkeletonTracker::Reset() {
+  keypoints_filter_.Reset();
+  local_filter_.Reset();
+  global_filter_.Reset();
+  if (fitter_ != nullptr) fitter_->Reset();
+  has_previous_ = false;
+}
+
+Status SkeletonTracker::EnsureCamera(const Observation& observation) {
+  if (!camera_.has_value()) {
+    VNECT_ASSIGN_OR_RETURN(camera_, PinholeCamera::FromVerticalFov(options_.vertical_fov_deg,
+                                                                   observation.image_size.x(),
+                                                                   observation.image_size.y()));
+  }
+  if (observation.image_size.x() != camera_->width() ||
+      observation.image_size.y() != camera_->height()) {
+    return InvalidArgumentError(
+        "frame " + std::to_string(observation.frame) + ": image_size " +
+        std::to_string(observation.image_size.x()) + "x" + std::to_string(observation.image_size.y()) +
+        " does not match the camera's " + std::to_string(camera_->width()) + "x" +
+        std::to_string(camera_->height()));
+  }
+  if (fitter_ == nullptr) {
+    VNECT_ASSIGN_OR_RETURN(fitter_, fitting::SkeletonFitter::Create(skeleton_, *camera_,
+                                                                    options_.fitter));
+  }
+  return OkStatus();
+}
+
+Status SkeletonTracker::UseSkeleton(const Skeleton& skeleton) {
+  skeleton_ = skeleton;
+  if (fitter_ != nullptr) fitter_->SetSkeleton(skeleton);
+  Reset();
+  return OkStatus();
+}
+
+StatusOr<Skeleton> SkeletonTracker::FinishCalibration(const SkeletonCalibrator& calibrator) const {
+  VNECT_ASSIGN_OR_RETURN(Skeleton calibrated, calibrator.Build());
+  if (options_.calibration_keeps_observed_scale) return calibrated;
+  return calibrated.ScaledToHeight(options_.person_height_mm);
+}
+
+namespace {
+
+Status CheckFinite(const Observation& observation) {
+  for (int j = 0; j < kNumJoints; ++j) {
+    const Keypoint2D& k = observation.keypoints_2d[j];
+    if (!k.px.allFinite() || !std::isfinite(k.confidence) || !observation.joints_3d_mm[j].allFinite()) {
+      return InvalidArgumentError("frame " + std::to_string(observation.frame) + ": joint '" +
+                                  std::string(kJointName[j]) + "' has a non-finite value");
+    }
+  }
+  return OkStatus();
+}
+
+std::array<bool, kNumJoints> PresentJoints(const Observation& observation, int* count) {
+  std::array<bool, kNumJoints> present;
+  *count = 0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    present[j] = observation.keypoints_2d[j].confidence > 0.0;
+    *count += present[j] ? 1 : 0;
+  }
+  return present;
+}
+
+}  // namespace
+
+Status SkeletonTracker::CalibrateFrom(std::span<const Observation> observations) {
+  SkeletonCalibrator calibrator(skeleton_);
+  for (const Observation& observation : observations) {
+    VNECT_RETURN_IF_ERROR(CheckFinite(observation));
+    int count = 0;
+    const std::array<bool, kNumJoints> present = PresentJoints(observation, &count);
+    if (count < options_.min_joints) continue;
+    calibrator.Add(observation.joints_3d_mm, present);
+  }
+  VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(calibrator));
+  calibrator_.reset();  // An explicit calibration replaces the streaming one.
+  return UseSkeleton(calibrated);
+}
+
+StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) {
+  VNECT_RETURN_IF_ERROR(CheckFinite(observation));
+  VNECT_RETURN_IF_ERROR(EnsureCamera(observation));
+  SkeletonPose pose;
+  pose.frame = observation.frame;
+  pose.timestamp_us = observation.timestamp_us;
+
+  if (has_previous_ && (observation.timestamp_us <= previous_timestamp_us_ ||
+                        observation.timestamp_us - previous_timestamp_us_ > options_.max_gap_us)) {
+    Reset();
+  }
+  int count = 0;
+  const std::array<bool, kNumJoints> present = PresentJoints(observation, &count);
+  if (count < options_.min_joints) {
+    Reset();
+    pose.state = TrackingState::kUntracked;
+    return pose;
+  }
+  has_previous_ = true;
+  previous_timestamp_us_ = observation.timestamp_us;
+
+  // 1-Euro on K_t and P^L_t (§4.2).
+  const Keypoints2D keypoints = keypoints_filter_.Filter(observation.keypoints_2d, observation.timestamp_us);
+  const Joints3D local = local_filter_.Filter(observation.joints_3d_mm, observation.timestamp_us, &present);
+
+  if (calibrator_.has_value()) {
+    // Unfiltered: low-passing each joint on its own shortens bones that turn.
+    calibrator_->Add(observation.joints_3d_mm, present);
+    if (calibrator_->frames() >= options_.calibration_frames) {
+      VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(*calibrator_));
+      calibrator_.reset();
+      skeleton_ = calibrated;
+      fitter_->SetSkeleton(calibrated);
+      global_filter_.Reset();
+    }
+  }
+
+  // Retargeting, then the fit.
+  fitting::FitTarget target;
+  std::array<bool, kNumJoints> retargeted;
+  target.joints_3d_mm = fitting::Retarget(skeleton_, local, present, &retargeted);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double confidence = present[j] ? observation.keypoints_2d[j].confidence : 0.0;
+    target.keypoints_px[j] = camera_->UndistortPixel(keypoints[j].px);
+    target.keypoints_weight[j] = confidence;
+    target.joints_3d_weight[j] = retargeted[j] ? confidence : 0.0;
+  }
+  auto fit = fitter_->Fit(target, observation.timestamp_us);
+  if (!fit.ok()) {
+    // Not enough to initialise from: treat as a frame without a person.
+    Reset();
+    pose.state = TrackingState::kUntracked;
+    return pose;
+  }
+  last_summary_ = fit->summary;
+
+  // 1-Euro on P^G_t, then back onto the rigid skeleton.
+  const Joints3D filtered = global_filter_.Filter(fit->joints_3d_global_mm, observation.timestamp_us);
+  std::array<bool, kNumJoints> all;
+  all.fill(true);
+  const JointRotations rotations = AlignToPositions(skeleton_, filtered, all, &fit->rotations);
+  const Eigen::Vector3d root = filtered[kRootJoint];
+  pose.state = TrackingState::kTracked;
+  pose.joints_3d_global_mm = ForwardKinematics(skeleton_, rotations, root);
+  pose.root_mm = root;
+  for (int j = 0; j < kNumJoints; ++j) {
+    pose.joints_3d_mm[j] = pose.joints_3d_global_mm[j] - root;
+    pose.joint_rotations[j] = Eigen::Quaterniond(rotations[j]).normalized();
+  }
+  pose.fit.iterations = fit->summary.iterations;
+  pose.fit.cost = fit->summary.total_cost;
+  pose.fit.time_us = fit->summary.time_us;
+  return pose;
+}
+
+}  // namespace vnect

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include "vnect/core/observation.h"
+#include "vnect/core/pose.h"
+#include "vnect/core/status.h"
+#include "vnect/filter/joints_filter.h"
+#include "vnect/filter/one_euro_filter.h"
+#include "vnect/fitting/skeleton_fitter.h"
+#include "vnect/geometry/camera.h"
+#include "vnect/skeleton/skeleton.h"
+#include "vnect/skeleton/skeleton_calibrator.h"
+
+namespace vnect {
+
+struct SkeletonTrackerOptions {
+  // The camera. Unset: a pinhole camera with `vertical_fov_deg` over the first observation's
+  // image_size (paper §4.2: 54° when the calibration is unknown).
+  std::optional<PinholeCamera> camera;
+  double vertical_fov_deg = PinholeCamera::kDefaultVerticalFovDeg;
+  // The person's height, head top to floor, mm: scales the default skeleton (paper §3). (0, 5000).
+  double person_height_mm = Skeleton::kDefaultPersonHeightMm;
+  // The skeleton to fit. Unset: the default proportions at person_height_mm.
+  std::optional<Skeleton> skeleton;
+  // Frames of the stream (with a person) whose P^L calibrates the bone lengths (§3,
+  // SkeletonCalibrator); 0 = off. The default skeleton is used until then and replaced once, at
+  // that frame (the fit re-initialises). For files, calibrate up front with CalibrateFrom().
+  int calibration_frames = 0;
+  // Calibrated skeletons keep P^L's own metric scale (true: for estimators that predict metric
+  // 3D, and for `vnect synth`), or are rescaled to person_height_mm (false: for height-normalised
+  // predictions such as VNect's, §3).
+  bool calibration_keeps_observed_scale = true;
+  // 1-Euro filters (§4.2): (f_cmin Hz, β) = (1.7, 0.3) on K_t, (0.8, 0.4) on P^L_t, (20, 0.4) on
+  // P^G_t. β depends on the signal's unit, which the paper does not state. We read the 3D values
+  // as per metre per second (the signals are filtered in mm, so β is divided by 1000): per mm/s,
+  // β = 0.4 would lift the cutoff above 100 Hz at any limb speed and switch the filter off. K_t is
+  // in pixels, β per px/s.
+  OneEuroOptions keypoints_filter{.min_cutoff_hz = 1.7, .beta = 0.3};
+  OneEuroOptions local_filter{.min_cutoff_hz = 0.8, .beta = 0.4e-3};
+  OneEuroOptions global_filter{.min_cutoff_hz = 20.0, .beta = 0.4e-3};
+  // A frame with fewer joints of confidence > 0 has no person: it outputs an untracked pose and
+  // the next frame with a person re-initialises. >= 2.
+  int min_joints = 6;
+  // A timestamp gap longer than this resets the filters and the fit, µs; > 0.
+  int64_t max_gap_us = 500'000;
+  fitting::SkeletonFitterOptions fitter;
+
+  Status Validate() const;
+};
+
+// The whole kinematic back end of paper §4.2, one frame at a time: 1-Euro filters on K_t and P^L_t
+// → retargeting to the skeleton's bone lengths → skeleton fit (LM over θ, d) → 1-Euro filter on
+// P^G_t, whose result is put back on the skeleton (AlignToPositions from the fitted rotations), so
+// the output is always a rigid skeleton whose rotations and root reproduce joints_3d_global_mm
+// exactly and whose bone lengths never change.
+//
+// Handles missing joints (confidence 0: they drop out of the filters and the energy), missing
+// frames (timestamp gaps: the temporal terms account for the longer interval; gaps over
+// max_gap_us reset), and frames with no person (untracked output, reset). Thread-compatible.
+class SkeletonTracker {
+ public:
+  static StatusOr<std::unique_ptr<SkeletonTracker>> Create(const SkeletonTrackerOptions& options);
+
+  // Processes one frame. Timestamps must strictly increase between Reset()s. Returns the fitted
+  // pose (state kTracked), or state kUntracked for a frame without a person. Errors: an observation
+  // with non-finite values or an image size that does not match the camera (INVALID_ARGUMENT).
+  StatusOr<SkeletonPose> Process(const Observation& observation);
+
+  // Forgets all temporal state (filters, warm start); keeps the skeleton.
+  void Reset();
+
+  // Calibrates the skeleton from the P^L of these frames (typically a file's first N), then
+  // resets. Frames without a person are skipped; fails if none is left.
+  Status CalibrateFrom(std::span<const Observation> observations);
+
+  const Skeleton& skeleton() const { return skeleton_; }
+  // The fit summary of the last tracked frame.
+  const fitting::FitSummary& last_fit_summary() const { return last_summary_; }
+
+ private:
+  explicit SkeletonTracker(const SkeletonTrackerOptions& options, const Skeleton& skeleton);
+  Status EnsureCamera(const Observation& observation);
+  Status UseSkeleton(const Skeleton& skeleton);
+  StatusOr<Skeleton> FinishCalibration(const SkeletonCalibrator& calibrator) const;
+
+  SkeletonTrackerOptions options_;
+  Skeleton skeleton_;
+  std::optional<PinholeCamera> camera_;
+  std::unique_ptr<fitting::SkeletonFitter> fitter_;
+  Keypoints2DFilter keypoints_filter_;
+  Joints3DFilter local_filter_;
+  Joints3DFilter global_filter_;
+  std::optional<SkeletonCalibrator> calibrator_;  // While streaming calibration runs.
+  bool has_previous_ = false;
+  int64_t previous_timestamp_us_ = 0;
+  fitting::FitSummary last_summary_;
+};
+
+}  // namespace vnect
