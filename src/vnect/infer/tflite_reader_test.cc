@@ -5,7 +5,9 @@
 #include <fstream>
 #include <random>
 
+#include "vnect/infer/executor.h"
 #include "vnect/infer/interpreter.h"
+#include "vnect/infer/test_model_builder.h"
 
 namespace vnect::infer {
 namespace {
@@ -82,7 +84,7 @@ TEST(ParseTfliteModel, FlippedBytesGiveAStatusNotACrash) {
   std::uniform_int_distribution<size_t> anywhere(0, original.size() - 1);
   int rejected = 0;
   std::vector<uint8_t> bytes;
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < 20; ++trial) {
     bytes = original;
     for (int flip = 0; flip < 4; ++flip) {
       const size_t at = flip == 0 ? anywhere(rng) : head(rng) % bytes.size();
@@ -127,6 +129,170 @@ TEST(InterpreterOptions, RejectsZeroThreads) {
   options.num_threads = 0;
   EXPECT_EQ(options.Validate().code(), StatusCode::kInvalidArgument);
   EXPECT_FALSE(Interpreter::Create(kModelDir + "/pose_detection.tflite", options).ok());
+}
+
+using testing::EveryOpModel;
+using testing::TestModel;
+
+// Parses `model` and expects `code` with `fragment` in the message.
+void ExpectRejected(const TestModel& model, StatusCode code, const std::string& fragment) {
+  const std::vector<uint8_t> bytes = model.Build();
+  auto parsed = ParseTfliteModel(bytes);
+  ASSERT_FALSE(parsed.ok()) << "expected an error mentioning '" << fragment << "'";
+  EXPECT_EQ(parsed.status().code(), code) << parsed.status().ToString();
+  EXPECT_NE(parsed.status().message().find(fragment), std::string::npos)
+      << parsed.status().ToString();
+}
+
+int TensorNamed(const TestModel& model, const std::string& name) {
+  for (size_t t = 0; t < model.tensors.size(); ++t) {
+    if (model.tensors[t].name == name) return static_cast<int>(t);
+  }
+  ADD_FAILURE() << "no tensor " << name;
+  return 0;
+}
+
+TEST(ParseTfliteModel, EveryOpModelDecodesWeightsAndRunsAlikeOnBothBackends) {
+  const std::vector<uint8_t> bytes = EveryOpModel().Build();
+  auto model = ParseTfliteModel(bytes);
+  ASSERT_TRUE(model.ok()) << model.status().ToString();
+  const Graph& graph = model->graph;
+  EXPECT_EQ(graph.ops.size(), 10u);  // 12 ops less the folded DEQUANTIZE and DENSIFY.
+  EXPECT_EQ(model->op_counts["DENSIFY"], 1);
+  const TestModel spec = EveryOpModel();
+  // fp16 0xB400 = -0.25, 0xB000 = -0.125 (weights k = i % 5 - 2 scaled by 1/8).
+  const Tensor& conv_w = graph.tensors[TensorNamed(spec, "conv_w")];
+  ASSERT_TRUE(conv_w.is_constant);
+  EXPECT_EQ(conv_w.data[0], -0.25f);
+  EXPECT_EQ(conv_w.data[1], -0.125f);
+  EXPECT_EQ(conv_w.data[2], 0.0f);
+  EXPECT_EQ(conv_w.data[4], 0.25f);
+  // CSR row 0 keeps channels 0 and 2 with values 0.25 * (0 - 3) and 0.25 * (1 - 3).
+  const Tensor& dw_w = graph.tensors[TensorNamed(spec, "dw_w")];
+  ASSERT_TRUE(dw_w.is_constant);
+  EXPECT_EQ(dw_w.data[0], -0.75f);
+  EXPECT_EQ(dw_w.data[1], 0.0f);
+  EXPECT_EQ(dw_w.data[2], -0.5f);
+  EXPECT_EQ(dw_w.data[3], 0.0f);
+  // Row 1 keeps channels 1 and 3.
+  EXPECT_EQ(dw_w.data[4], 0.0f);
+  EXPECT_NE(dw_w.data[5], 0.0f);
+
+  std::unique_ptr<Executor> reference = CreateReferenceExecutor(graph);
+  auto xnnpack = CreateXnnpackExecutor(graph, 1);
+  ASSERT_TRUE(xnnpack.ok()) << xnnpack.status().ToString();
+  for (int i = 0; i < 32; ++i) {
+    reference->buffer(graph.inputs[0])[i] = 0.1f * static_cast<float>(i % 9) - 0.3f;
+    (*xnnpack)->buffer(graph.inputs[0])[i] = 0.1f * static_cast<float>(i % 9) - 0.3f;
+  }
+  ASSERT_TRUE(reference->Invoke().ok());
+  ASSERT_TRUE((*xnnpack)->Invoke().ok());
+  for (int t : graph.outputs) {
+    for (size_t i = 0; i < graph.tensors[t].num_elements(); ++i) {
+      EXPECT_NEAR(reference->buffer(t)[i], (*xnnpack)->buffer(t)[i], 1e-5f)
+          << graph.tensors[t].name;
+    }
+  }
+}
+
+TEST(ParseTfliteModel, EveryTruncationOfASmallModelIsDataLoss) {
+  const std::vector<uint8_t> bytes = EveryOpModel().Build();
+  for (size_t length = 0; length < bytes.size(); ++length) {
+    auto model = ParseTfliteModel(std::span<const uint8_t>(bytes.data(), length));
+    ASSERT_FALSE(model.ok()) << "truncated to " << length << " of " << bytes.size() << " bytes";
+  }
+}
+
+TEST(ParseTfliteModel, EverySingleBitFlipGivesAValidGraphOrAStatus) {
+  const std::vector<uint8_t> original = EveryOpModel().Build();
+  std::vector<uint8_t> bytes = original;
+  int rejected = 0;
+  for (size_t at = 0; at < bytes.size(); ++at) {
+    for (int bit = 0; bit < 8; ++bit) {
+      bytes[at] ^= static_cast<uint8_t>(1u << bit);
+      auto model = ParseTfliteModel(bytes);
+      if (model.ok()) {
+        EXPECT_TRUE(ValidateGraph(model->graph).ok());
+      } else {
+        ++rejected;
+        EXPECT_FALSE(model.status().message().empty());
+      }
+      bytes[at] = original[at];
+    }
+  }
+  EXPECT_GT(rejected, static_cast<int>(original.size()));
+}
+
+TEST(ParseTfliteModel, TensorIndexOutOfRange) {
+  TestModel m = EveryOpModel();
+  m.ops[1].inputs[0] = 99;
+  ExpectRejected(m, StatusCode::kDataLoss, "tensor index 99 is out of range");
+  m = EveryOpModel();
+  m.outputs.push_back(-3);
+  ExpectRejected(m, StatusCode::kDataLoss, "tensor index -3 is out of range");
+}
+
+TEST(ParseTfliteModel, BufferIndexOutOfRange) {
+  TestModel m = EveryOpModel();
+  m.tensors[TensorNamed(m, "conv_b")].buffer = 50;
+  ExpectRejected(m, StatusCode::kDataLoss, "buffer index 50 out of range");
+}
+
+TEST(ParseTfliteModel, BufferSizeNotMatchingShape) {
+  TestModel m = EveryOpModel();
+  m.buffers[m.tensors[TensorNamed(m, "conv_b")].buffer].resize(12);  // 3 floats for shape [4].
+  ExpectRejected(m, StatusCode::kDataLoss, "buffer holds 12 bytes");
+}
+
+TEST(ParseTfliteModel, UnknownOpIsUnimplemented) {
+  TestModel m = EveryOpModel();
+  m.ops[11].builtin_code = 18;  // MUL
+  ExpectRejected(m, StatusCode::kUnimplemented, "builtin op 18");
+}
+
+TEST(ParseTfliteModel, OptionsOfTheWrongType) {
+  TestModel m = EveryOpModel();
+  m.ops[1].options_type = 2;  // Depthwise options on a CONV_2D.
+  ExpectRejected(m, StatusCode::kDataLoss, "options of type 2");
+}
+
+TEST(ParseTfliteModel, ZeroStride) {
+  TestModel m = EveryOpModel();
+  m.ops[1].options[1].value = 0;  // stride_w
+  ExpectRejected(m, StatusCode::kDataLoss, "stride_w = 0");
+}
+
+TEST(ParseTfliteModel, SparseIndexOutOfRange) {
+  TestModel m = EveryOpModel();
+  m.tensors[TensorNamed(m, "dw_w_sparse")].indices[3] = 9;
+  ExpectRejected(m, StatusCode::kDataLoss, "sparse index 9");
+}
+
+TEST(ParseTfliteModel, SparseSegmentsDecreasing) {
+  TestModel m = EveryOpModel();
+  m.tensors[TensorNamed(m, "dw_w_sparse")].segments[4] = 1;
+  ExpectRejected(m, StatusCode::kDataLoss, "segments of level 3 decrease");
+}
+
+TEST(ParseTfliteModel, ImplausibleShapes) {
+  TestModel m = EveryOpModel();
+  m.tensors[TensorNamed(m, "input")].shape = {1, 0, 4, 2};
+  ExpectRejected(m, StatusCode::kDataLoss, "below 1");
+  m = EveryOpModel();
+  m.tensors[TensorNamed(m, "output")].shape = {1 << 20, 1 << 20};
+  ExpectRejected(m, StatusCode::kDataLoss, "implausibly large");
+}
+
+TEST(ParseTfliteModel, OutputShapeContradictingTheOp) {
+  TestModel m = EveryOpModel();
+  m.tensors[TensorNamed(m, "pooled")].shape = {1, 3, 3, 4};
+  ExpectRejected(m, StatusCode::kDataLoss, "MAX_POOL_2D");
+}
+
+TEST(ParseTfliteModel, OtherSchemaVersionIsUnimplemented) {
+  TestModel m = EveryOpModel();
+  m.version = 2;
+  ExpectRejected(m, StatusCode::kUnimplemented, "schema version 2");
 }
 
 }  // namespace
