@@ -2,16 +2,18 @@ vnect_module(io
   SOURCES
     atomic_output_file.cc
     bvh_reader.cc
+    bvh_writer.cc
     jsonl.cc
     mocap_clip.cc
     observation_jsonl.cc
     pose_jsonl.cc
-  PUBLIC_DEPS vnect_core nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS vnect_core vnect_geometry vnect_skeleton nlohmann_json::nlohmann_json)
 
 vnect_test(io_test
   SOURCES
     atomic_output_file_test.cc
     bvh_reader_test.cc
+    bvh_writer_test.cc
     mocap_clip_test.cc
     observation_jsonl_test.cc
     pose_jsonl_test.cc
