@@ -1,0 +1,114 @@
+#include "vnect/regressor/blazepose/image_to_tensor.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <vector>
+
+namespace vnect::blazepose {
+namespace {
+
+// A 4 × 3 BGR image whose channels encode the pixel: B = 10·x, G = 10·y, R = 100 + x + 10·y.
+cv::Mat CodedImage() {
+  cv::Mat image(3, 4, CV_8UC3);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) image.at<cv::Vec3b>(y, x) = cv::Vec3b(10 * x, 10 * y, 100 + x + 10 * y);
+  }
+  return image;
+}
+
+TensorTransformOptions Bytes(int w, int h, BorderMode border) {
+  TensorTransformOptions options;
+  options.output_width = w;
+  options.output_height = h;
+  options.range_min = 0.0f;
+  options.range_max = 255.0f;  // Values come out as bytes, for readable tests.
+  options.border = border;
+  return options;
+}
+
+TEST(PadRoiToAspect, TallImageGetsSidePaddingToASquare) {
+  RotatedRect roi{184.0f, 269.0f, 368.0f, 538.0f, 0.0f};
+  const LetterboxPadding padding = PadRoiToAspect(224, 224, &roi);
+  EXPECT_FLOAT_EQ(roi.width, 538.0f);
+  EXPECT_FLOAT_EQ(roi.height, 538.0f);
+  EXPECT_NEAR(padding[0], (1.0f - 368.0f / 538.0f) / 2.0f, 1e-7);
+  EXPECT_EQ(padding[1], 0.0f);
+  EXPECT_EQ(padding[2], padding[0]);
+}
+
+TEST(PadRoiToAspect, WideImageGetsTopAndBottomPadding) {
+  RotatedRect roi{480.0f, 270.0f, 960.0f, 540.0f, 0.0f};
+  const LetterboxPadding padding = PadRoiToAspect(224, 224, &roi);
+  EXPECT_FLOAT_EQ(roi.height, 960.0f);
+  EXPECT_NEAR(padding[1], (1.0f - 540.0f / 960.0f) / 2.0f, 1e-7);
+  EXPECT_EQ(padding[0], 0.0f);
+}
+
+TEST(ImageToTensor, WholeImageAtItsOwnSizeCopiesPixelsAsRgb) {
+  const cv::Mat image = CodedImage();
+  std::vector<float> tensor(4 * 3 * 3);
+  ImageToTensor(image, RotatedRect{2.0f, 1.5f, 4.0f, 3.0f, 0.0f}, Bytes(4, 3, BorderMode::kZero),
+                tensor.data());
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      const float* p = &tensor[(y * 4 + x) * 3];
+      EXPECT_NEAR(p[0], 100 + x + 10 * y, 1e-4) << x << "," << y;  // R
+      EXPECT_NEAR(p[1], 10 * y, 1e-4);                                 // G
+      EXPECT_NEAR(p[2], 10 * x, 1e-4);                                 // B
+    }
+  }
+}
+
+TEST(ImageToTensor, SamplesBilinearlyBetweenPixelCentres) {
+  const cv::Mat image = CodedImage();
+  // A 1 × 1 output whose centre maps to image position (1.5, 1.0): halfway between the centres
+  // of pixels (1, 0) and (1, 1) vertically, on pixel 1's centre horizontally.
+  std::vector<float> tensor(3);
+  ImageToTensor(image, RotatedRect{1.5f, 1.0f, 1.0f, 1.0f, 0.0f}, Bytes(1, 1, BorderMode::kZero),
+                tensor.data());
+  EXPECT_NEAR(tensor[1], 5.0f, 1e-4);   // G = 10·y at y = 0.5.
+  EXPECT_NEAR(tensor[2], 10.0f, 1e-4);  // B = 10·x at x = 1.
+}
+
+TEST(ImageToTensor, ZeroBorderIsAHardCutAndReplicateClampsToTheEdge) {
+  const cv::Mat image = CodedImage();
+  // 8 × 3 output over the image and one image-width to its right.
+  std::vector<float> tensor(8 * 3 * 3);
+  TensorTransformOptions options = Bytes(8, 3, BorderMode::kZero);
+  options.range_min = -1.0f;
+  options.range_max = 1.0f;
+  ImageToTensor(image, RotatedRect{4.0f, 1.5f, 8.0f, 3.0f, 0.0f}, options, tensor.data());
+  // Output column 3 samples x = 3.5 (the last pixel centre); column 4 samples x = 4.5: outside,
+  // so exactly the range minimum, not a blend with the edge pixel.
+  EXPECT_NEAR(tensor[(0 * 8 + 3) * 3 + 2], 30.0f / 255 * 2 - 1, 1e-5);
+  EXPECT_EQ(tensor[(0 * 8 + 4) * 3 + 2], -1.0f);
+  EXPECT_EQ(tensor[(2 * 8 + 7) * 3 + 0], -1.0f);
+
+  ImageToTensor(image, RotatedRect{4.0f, 1.5f, 8.0f, 3.0f, 0.0f},
+                Bytes(8, 3, BorderMode::kReplicate), tensor.data());
+  EXPECT_NEAR(tensor[(1 * 8 + 6) * 3 + 2], 30.0f, 1e-4);  // The last column's B, replicated.
+  EXPECT_NEAR(tensor[(1 * 8 + 6) * 3 + 1], 10.0f, 1e-4);
+}
+
+TEST(ImageToTensor, RotationTurnsTheRegionsUpTowardsPlusX) {
+  // A 90° region over a square image: the crop's "up" (−y) is the image's +x, so the crop's top
+  // row is the image's right column, read from top to bottom.
+  cv::Mat image(3, 3, CV_8UC3);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 3; ++x) image.at<cv::Vec3b>(y, x) = cv::Vec3b(10 * x + y, 0, 0);
+  }
+  std::vector<float> tensor(3 * 3 * 3);
+  ImageToTensor(image, RotatedRect{1.5f, 1.5f, 3.0f, 3.0f, std::numbers::pi_v<float> / 2},
+                Bytes(3, 3, BorderMode::kZero), tensor.data());
+  cv::Mat rotated;
+  cv::rotate(image, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 3; ++x) {
+      EXPECT_NEAR(tensor[(y * 3 + x) * 3 + 2], rotated.at<cv::Vec3b>(y, x)[0], 1e-3) << x << "," << y;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vnect::blazepose
