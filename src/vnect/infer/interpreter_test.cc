@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "vnect/infer/executor.h"
+#include "vnect/infer/reference_ops.h"
+#include "vnect/infer/tflite_reader.h"
+
 namespace vnect::infer {
 namespace {
 
@@ -118,6 +122,58 @@ std::vector<GoldenCase> AllCases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, GoldenTest, testing::ValuesIn(AllCases()), CaseName);
+
+// Where the README's absolute bounds are tighter than float32 rounding allows, a float64 run of the
+// reference ops is the judge: XNNPACK here must be no further from it than the real TFLite runtime
+// is (within a factor of 2), output by output. A systematic error in an op would break this.
+class Float64Test : public testing::TestWithParam<std::pair<std::string, std::string>> {};
+
+TEST_P(Float64Test, XnnpackIsAsCloseToFloat64AsTfliteIs) {
+  const auto& [model_name, file] = GetParam();
+  auto model = ReadTfliteModel(kModelDir + "/" + file);
+  ASSERT_TRUE(model.ok()) << model.status().ToString();
+  const Graph& graph = model->graph;
+  std::vector<std::vector<double>> values(graph.tensors.size());
+  for (size_t t = 0; t < graph.tensors.size(); ++t) {
+    const Tensor& tensor = graph.tensors[t];
+    if (tensor.is_constant) {
+      values[t].assign(tensor.data.begin(), tensor.data.end());
+    } else {
+      values[t].resize(tensor.num_elements());
+    }
+  }
+  auto xnnpack = CreateXnnpackExecutor(graph, 1);
+  ASSERT_TRUE(xnnpack.ok()) << xnnpack.status().ToString();
+  const int input = graph.inputs[0];
+  FillInput("ramp", (*xnnpack)->buffer(input), values[input].size());
+  for (size_t i = 0; i < values[input].size(); ++i) values[input][i] = (*xnnpack)->buffer(input)[i];
+  ASSERT_TRUE((*xnnpack)->Invoke().ok());
+  std::vector<const double*> inputs;
+  for (const Op& op : graph.ops) {
+    inputs.clear();
+    for (int t : op.inputs) inputs.push_back(t < 0 ? nullptr : values[t].data());
+    RunReferenceOp<double>(graph, op, inputs, values[op.outputs[0]].data());
+  }
+  for (int t : graph.outputs) {
+    const std::string& name = graph.tensors[t].name;
+    const std::vector<float> golden =
+        ReadFloats(kGoldenDir + "/" + model_name + "_ramp_" + name + ".f32");
+    ASSERT_EQ(golden.size(), values[t].size());
+    double tflite_error = 0.0, our_error = 0.0;
+    for (size_t i = 0; i < golden.size(); ++i) {
+      tflite_error = std::max(tflite_error, std::abs(golden[i] - values[t][i]));
+      our_error = std::max(our_error, std::abs((*xnnpack)->buffer(t)[i] - values[t][i]));
+    }
+    EXPECT_LE(our_error, 2.0 * tflite_error)
+        << name << ": TFLite is " << tflite_error << " from float64, we are " << our_error;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    LiteAndDetector, Float64Test,
+    testing::Values(std::pair<std::string, std::string>{"lite", "pose_landmark_lite.tflite"},
+                    std::pair<std::string, std::string>{"det", "pose_detection.tflite"}),
+    [](const auto& info) { return info.param.first; });
 
 }  // namespace
 }  // namespace vnect::infer

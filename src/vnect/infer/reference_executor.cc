@@ -34,7 +34,7 @@ class ReferenceExecutor : public Executor {
                          : graph_.tensors[t].is_constant ? graph_.tensors[t].data.data()
                                                          : values_[t].data());
       }
-      RunReferenceOp(graph_, op, inputs, values_[op.outputs[0]].data());
+      RunReferenceOp<float>(graph_, op, inputs, values_[op.outputs[0]].data());
     }
     return OkStatus();
   }

@@ -9,14 +9,17 @@
 namespace vnect::infer {
 namespace {
 
-float Clamp(float x, Activation activation) {
-  return std::min(std::max(x, ActivationMin(activation)), ActivationMax(activation));
+template <typename T>
+T Clamp(T x, Activation activation) {
+  return std::min(std::max(x, static_cast<T>(ActivationMin(activation))),
+                  static_cast<T>(ActivationMax(activation)));
 }
 
 // NHWC convolution; `depthwise` selects the [1, KH, KW, C*M] filter layout.
+template <typename T>
 void Convolution(const Op& op, const std::vector<int>& in, const std::vector<int>& filter,
-                 const std::vector<int>& out, const float* x, const float* w, const float* bias,
-                 float* y, bool depthwise) {
+                 const std::vector<int>& out, const T* x, const T* w, const T* bias, T* y,
+                 bool depthwise) {
   const int kh = filter[1], kw = filter[2];
   const PaddedDim ph = ComputePadding(op.padding, in[1], kh, op.stride_h, op.dilation_h);
   const PaddedDim pw = ComputePadding(op.padding, in[2], kw, op.stride_w, op.dilation_w);
@@ -25,18 +28,18 @@ void Convolution(const Op& op, const std::vector<int>& in, const std::vector<int
     for (int oy = 0; oy < out[1]; ++oy) {
       for (int ox = 0; ox < out[2]; ++ox) {
         for (int oc = 0; oc < out_c; ++oc) {
-          float sum = bias ? bias[oc] : 0.0f;
+          T sum = bias ? bias[oc] : 0.0f;
           for (int fy = 0; fy < kh; ++fy) {
             const int iy = oy * op.stride_h - ph.before + fy * op.dilation_h;
             if (iy < 0 || iy >= in[1]) continue;
             for (int fx = 0; fx < kw; ++fx) {
               const int ix = ox * op.stride_w - pw.before + fx * op.dilation_w;
               if (ix < 0 || ix >= in[2]) continue;
-              const float* px = x + ((static_cast<size_t>(n) * in[1] + iy) * in[2] + ix) * in_c;
+              const T* px = x + ((static_cast<size_t>(n) * in[1] + iy) * in[2] + ix) * in_c;
               if (depthwise) {
                 sum += px[oc / op.depth_multiplier] * w[(fy * kw + fx) * out_c + oc];
               } else {
-                const float* pf = w + ((static_cast<size_t>(oc) * kh + fy) * kw + fx) * in_c;
+                const T* pf = w + ((static_cast<size_t>(oc) * kh + fy) * kw + fx) * in_c;
                 for (int ic = 0; ic < in_c; ++ic) sum += px[ic] * pf[ic];
               }
             }
@@ -63,8 +66,9 @@ std::vector<size_t> BroadcastStrides(const std::vector<int>& shape, const std::v
   return strides;
 }
 
+template <typename T>
 void Add(const Op& op, const std::vector<int>& a_shape, const std::vector<int>& b_shape,
-         const std::vector<int>& out, const float* a, const float* b, float* y) {
+         const std::vector<int>& out, const T* a, const T* b, T* y) {
   const std::vector<size_t> sa = BroadcastStrides(a_shape, out);
   const std::vector<size_t> sb = BroadcastStrides(b_shape, out);
   const size_t rank = out.size();
@@ -85,8 +89,8 @@ void Add(const Op& op, const std::vector<int>& a_shape, const std::vector<int>& 
   }
 }
 
-void Pad(const Op& op, const std::vector<int>& in, const std::vector<int>& out, const float* x,
-         float* y) {
+template <typename T>
+void Pad(const Op& op, const std::vector<int>& in, const std::vector<int>& out, const T* x, T* y) {
   size_t total = 1;
   for (int d : out) total *= d;
   std::fill(y, y + total, 0.0f);
@@ -107,8 +111,9 @@ void Pad(const Op& op, const std::vector<int>& in, const std::vector<int>& out, 
   }
 }
 
-void MaxPool(const Op& op, const std::vector<int>& in, const std::vector<int>& out, const float* x,
-             float* y) {
+template <typename T>
+void MaxPool(const Op& op, const std::vector<int>& in, const std::vector<int>& out, const T* x,
+             T* y) {
   const PaddedDim ph = ComputePadding(op.padding, in[1], op.filter_h, op.stride_h, 1);
   const PaddedDim pw = ComputePadding(op.padding, in[2], op.filter_w, op.stride_w, 1);
   const int c = in[3];
@@ -117,7 +122,7 @@ void MaxPool(const Op& op, const std::vector<int>& in, const std::vector<int>& o
       for (int ox = 0; ox < out[2]; ++ox) {
         for (int ch = 0; ch < c; ++ch) {
           // Padded positions do not take part, as in TF.
-          float best = -std::numeric_limits<float>::infinity();
+          T best = -std::numeric_limits<T>::infinity();
           for (int fy = 0; fy < op.filter_h; ++fy) {
             const int iy = oy * op.stride_h - ph.before + fy;
             if (iy < 0 || iy >= in[1]) continue;
@@ -138,39 +143,41 @@ void MaxPool(const Op& op, const std::vector<int>& in, const std::vector<int>& o
 
 // TF's source coordinate of output index `o`: the lower and upper source indices and the weight
 // of the upper one.
+template <typename T>
 struct Sample {
   int lower, upper;
-  float upper_weight;
+  T upper_weight;
 };
-Sample SourceCoordinate(const Op& op, int o, int in_size, int out_size) {
-  float scale = static_cast<float>(in_size) / out_size;
-  if (op.align_corners && out_size > 1) scale = static_cast<float>(in_size - 1) / (out_size - 1);
-  const float src = op.half_pixel_centers ? (o + 0.5f) * scale - 0.5f : o * scale;
-  const float floor = std::floor(src);
-  Sample s;
+template <typename T>
+Sample<T> SourceCoordinate(const Op& op, int o, int in_size, int out_size) {
+  T scale = static_cast<T>(in_size) / out_size;
+  if (op.align_corners && out_size > 1) scale = static_cast<T>(in_size - 1) / (out_size - 1);
+  const T src = op.half_pixel_centers ? (o + 0.5f) * scale - 0.5f : o * scale;
+  const T floor = std::floor(src);
+  Sample<T> s;
   s.lower = std::max(static_cast<int>(floor), 0);
   s.upper = std::min(static_cast<int>(std::ceil(src)), in_size - 1);
-  s.upper_weight = src - static_cast<float>(s.lower);
+  s.upper_weight = src - static_cast<T>(s.lower);
   if (s.lower == s.upper) s.upper_weight = 0.0f;
   return s;
 }
 
+template <typename T>
 void ResizeBilinear(const Op& op, const std::vector<int>& in, const std::vector<int>& out,
-                    const float* x, float* y) {
+                    const T* x, T* y) {
   const int c = in[3];
   for (int n = 0; n < out[0]; ++n) {
     for (int oy = 0; oy < out[1]; ++oy) {
-      const Sample sy = SourceCoordinate(op, oy, in[1], out[1]);
+      const Sample<T> sy = SourceCoordinate<T>(op, oy, in[1], out[1]);
       for (int ox = 0; ox < out[2]; ++ox) {
-        const Sample sx = SourceCoordinate(op, ox, in[2], out[2]);
+        const Sample<T> sx = SourceCoordinate<T>(op, ox, in[2], out[2]);
         auto at = [&](int iy, int ix, int ch) {
           return x[((static_cast<size_t>(n) * in[1] + iy) * in[2] + ix) * c + ch];
         };
         for (int ch = 0; ch < c; ++ch) {
-          const float top =
-              at(sy.lower, sx.lower, ch) +
-              (at(sy.lower, sx.upper, ch) - at(sy.lower, sx.lower, ch)) * sx.upper_weight;
-          const float bottom =
+          const T top = at(sy.lower, sx.lower, ch) +
+                        (at(sy.lower, sx.upper, ch) - at(sy.lower, sx.lower, ch)) * sx.upper_weight;
+          const T bottom =
               at(sy.upper, sx.lower, ch) +
               (at(sy.upper, sx.upper, ch) - at(sy.upper, sx.lower, ch)) * sx.upper_weight;
           y[((static_cast<size_t>(n) * out[1] + oy) * out[2] + ox) * c + ch] =
@@ -181,8 +188,9 @@ void ResizeBilinear(const Op& op, const std::vector<int>& in, const std::vector<
   }
 }
 
-void DepthToSpace(const Op& op, const std::vector<int>& in, const std::vector<int>& out,
-                  const float* x, float* y) {
+template <typename T>
+void DepthToSpace(const Op& op, const std::vector<int>& in, const std::vector<int>& out, const T* x,
+                  T* y) {
   const int b = op.block_size;
   const int oc = out[3];
   for (int n = 0; n < out[0]; ++n) {
@@ -191,17 +199,18 @@ void DepthToSpace(const Op& op, const std::vector<int>& in, const std::vector<in
         // TF's DCR order: input channel = (block row * b + block column) * oc + c.
         const int iy = oy / b, ix = ox / b;
         const int block = (oy % b) * b + (ox % b);
-        const float* src =
+        const T* src =
             x + ((static_cast<size_t>(n) * in[1] + iy) * in[2] + ix) * in[3] + block * oc;
         std::memcpy(y + ((static_cast<size_t>(n) * out[1] + oy) * out[2] + ox) * oc, src,
-                    sizeof(float) * oc);
+                    sizeof(T) * oc);
       }
     }
   }
 }
 
-void Concatenation(const Graph& graph, const Op& op, std::span<const float* const> inputs,
-                   const std::vector<int>& out, float* y) {
+template <typename T>
+void Concatenation(const Graph& graph, const Op& op, std::span<const T* const> inputs,
+                   const std::vector<int>& out, T* y) {
   size_t outer = 1, inner = 1;
   for (int d = 0; d < op.axis; ++d) outer *= out[d];
   for (size_t d = op.axis + 1; d < out.size(); ++d) inner *= out[d];
@@ -220,8 +229,8 @@ void Concatenation(const Graph& graph, const Op& op, std::span<const float* cons
 
 }  // namespace
 
-void RunReferenceOp(const Graph& graph, const Op& op, std::span<const float* const> inputs,
-                    float* output) {
+template <typename T>
+void RunReferenceOp(const Graph& graph, const Op& op, std::span<const T* const> inputs, T* output) {
   const std::vector<int>& in = graph.tensors[op.inputs[0]].shape;
   const Tensor& out_tensor = graph.tensors[op.outputs[0]];
   const std::vector<int>& out = out_tensor.shape;
@@ -245,7 +254,7 @@ void RunReferenceOp(const Graph& graph, const Op& op, std::span<const float* con
       ResizeBilinear(op, in, out, inputs[0], output);
       return;
     case OpType::kReshape:
-      std::memcpy(output, inputs[0], sizeof(float) * out_tensor.num_elements());
+      std::memcpy(output, inputs[0], sizeof(T) * out_tensor.num_elements());
       return;
     case OpType::kLogistic:
       for (size_t i = 0; i < out_tensor.num_elements(); ++i) {
@@ -261,5 +270,9 @@ void RunReferenceOp(const Graph& graph, const Op& op, std::span<const float* con
   }
   LOG(FATAL) << "unknown op type";
 }
+
+template void RunReferenceOp<float>(const Graph&, const Op&, std::span<const float* const>, float*);
+template void RunReferenceOp<double>(const Graph&, const Op&, std::span<const double* const>,
+                                     double*);
 
 }  // namespace vnect::infer

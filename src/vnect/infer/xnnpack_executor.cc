@@ -254,7 +254,7 @@ Status XnnpackExecutor::Invoke() {
     const Op& op = graph_.ops[step.host_op];
     inputs.clear();
     for (int t : op.inputs) inputs.push_back(HostInput(t));
-    RunReferenceOp(graph_, op, inputs, host_[op.outputs[0]].data());
+    RunReferenceOp<float>(graph_, op, inputs, host_[op.outputs[0]].data());
   }
   return OkStatus();
 }
