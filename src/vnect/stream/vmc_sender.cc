@@ -1,0 +1,119 @@
+#include "vnect/stream/vmc_sender.h"
+
+#include <netdb.h>
+
+#include <algorithm>
+#include <string>
+
+#include <lo/lo.h>
+
+namespace vnect {
+namespace {
+
+// Camera space (mm, y down) to the VMC frame (m, y up, left-handed): p ↦ −p / 1000.
+Eigen::Vector3d CameraToVmcMetres(const Eigen::Vector3d& p_mm) { return -p_mm / 1000.0; }
+
+// Height of the hips above the floor at rest, mm: the floor lies an ankle height below the lower
+// ankle (Skeleton::HeightMm()'s definition).
+double RestHipHeightMm(const Skeleton& skeleton) {
+  const auto rest = skeleton.RestPositions();  // Pelvis at 0, y down.
+  const double ankle_below_pelvis_mm = std::max(rest[kRightAnkle].y(), rest[kLeftAnkle].y());
+  return ankle_below_pelvis_mm + Skeleton::kAnkleHeightFraction * skeleton.HeightMm();
+}
+
+void AddVector(lo_message message, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) lo_message_add_float(message, static_cast<float>(v[i]));
+}
+
+void AddQuaternion(lo_message message, const Eigen::Quaterniond& q) {
+  lo_message_add_float(message, static_cast<float>(q.x()));
+  lo_message_add_float(message, static_cast<float>(q.y()));
+  lo_message_add_float(message, static_cast<float>(q.z()));
+  lo_message_add_float(message, static_cast<float>(q.w()));
+}
+
+void AddTransform(lo_bundle bundle, const char* path, const char* name,
+                  const Eigen::Vector3d& position_m, const Eigen::Quaterniond& rotation) {
+  lo_message message = lo_message_new();
+  lo_message_add_string(message, name);
+  AddVector(message, position_m);
+  AddQuaternion(message, rotation);
+  lo_bundle_add_message(bundle, path, message);
+}
+
+}  // namespace
+
+Status VmcSenderOptions::Validate() const {
+  if (host.empty()) return InvalidArgumentError("VMC host is empty");
+  if (port < 1 || port > 65535) {
+    return InvalidArgumentError("VMC port must be in 1..65535, got " + std::to_string(port));
+  }
+  return OkStatus();
+}
+
+VmcFrame ToVmcFrame(const SkeletonPose& pose, const Skeleton& skeleton) {
+  const double hip_height_m = RestHipHeightMm(skeleton) / 1000.0;
+  VmcFrame frame;
+  frame.hips_position_m = Eigen::Vector3d(0.0, hip_height_m, 0.0);
+  frame.root_position_m = CameraToVmcMetres(pose.root_mm) - frame.hips_position_m;
+  for (size_t b = 0; b < kVmcBones.size(); ++b) {
+    const Joint joint = kVmcBones[b].joint;
+    frame.bone_rotations[b] = pose.joint_rotations[joint].normalized();
+    frame.bone_positions_m[b] =
+        joint == kRootJoint ? frame.hips_position_m : CameraToVmcMetres(skeleton.rest_offset(joint));
+  }
+  return frame;
+}
+
+StatusOr<std::unique_ptr<VmcSender>> VmcSender::Create(const VmcSenderOptions& options,
+                                                       const Skeleton& skeleton) {
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  // liblo resolves the host only when sending; resolve now so a typo fails before the capture.
+  addrinfo hints{};
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* resolved = nullptr;
+  if (getaddrinfo(options.host.c_str(), nullptr, &hints, &resolved) != 0) {
+    return InvalidArgumentError("VMC host '" + options.host + "' cannot be resolved");
+  }
+  freeaddrinfo(resolved);
+  const std::string port = std::to_string(options.port);
+  lo_address address = lo_address_new(options.host.c_str(), port.c_str());
+  if (address == nullptr) {
+    return UnavailableError("cannot create an OSC address for " + options.host + ":" + port);
+  }
+  return std::unique_ptr<VmcSender>(new VmcSender(address, skeleton));
+}
+
+VmcSender::~VmcSender() { lo_address_free(static_cast<lo_address>(address_)); }
+
+void VmcSender::Send(const SkeletonPose& pose) {
+  lo_bundle bundle = lo_bundle_new(LO_TT_IMMEDIATE);
+  const bool tracked = pose.state != TrackingState::kUntracked;
+
+  lo_message ok = lo_message_new();
+  lo_message_add_int32(ok, tracked ? 1 : 0);
+  lo_bundle_add_message(bundle, "/VMC/Ext/OK", ok);
+
+  lo_message time = lo_message_new();
+  lo_message_add_float(time, static_cast<float>(pose.timestamp_us * 1e-6));
+  lo_bundle_add_message(bundle, "/VMC/Ext/T", time);
+
+  if (tracked) {
+    const VmcFrame frame = ToVmcFrame(pose, skeleton_);
+    AddTransform(bundle, "/VMC/Ext/Root/Pos", "root", frame.root_position_m,
+                 Eigen::Quaterniond::Identity());
+    for (size_t b = 0; b < kVmcBones.size(); ++b) {
+      const std::string name(kVmcBones[b].unity_name);
+      AddTransform(bundle, "/VMC/Ext/Bone/Pos", name.c_str(), frame.bone_positions_m[b],
+                   frame.bone_rotations[b]);
+    }
+  }
+  if (lo_send_bundle(static_cast<lo_address>(address_), bundle) < 0) {
+    ++send_failures_;
+  } else {
+    ++frames_sent_;
+  }
+  lo_bundle_free_recursive(bundle);
+}
+
+}  // namespace vnect

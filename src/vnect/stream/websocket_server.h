@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "vnect/core/pose.h"
+#include "vnect/core/status.h"
+
+namespace vnect {
+
+struct WebSocketServerOptions {
+  // Address to listen on; loopback unless the user asks for more (DESIGN.md "Outputs").
+  std::string host = "127.0.0.1";
+  // TCP port; 0 picks a free one (see port()).
+  int port = 8765;
+
+  Status Validate() const;
+};
+
+// Broadcasts every pose as one text message, the pose line of docs/data_formats.md, to every
+// connected WebSocket client (web viewers, three.js scenes, scripts). A client that connects late
+// gets the stream from then on. The server runs its network I/O on one thread of its own, which it
+// owns and joins on destruction; Broadcast() may be called from any one thread.
+class WebSocketServer {
+ public:
+  // Listens right away: a port in use or an address that cannot be bound fails here.
+  static StatusOr<std::unique_ptr<WebSocketServer>> Create(const WebSocketServerOptions& options);
+  ~WebSocketServer();
+
+  void Broadcast(const SkeletonPose& pose);
+
+  int port() const;                // The port actually bound.
+  int client_count() const;
+  int64_t messages_sent() const;   // Summed over clients.
+
+  class Impl;
+
+ private:
+  explicit WebSocketServer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vnect
