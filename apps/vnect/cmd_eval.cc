@@ -1,0 +1,93 @@
+// `vnect eval --pred poses.jsonl --truth truth.jsonl [--json]`: pose accuracy and smoothness
+// metrics (docs/data_formats.md, "vnect eval").
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "command_registry.h"
+#include "vnect/eval/metrics.h"
+#include "vnect/io/pose_jsonl.h"
+
+namespace vnect::app {
+namespace {
+
+int Fail(const Status& status) {
+  std::fprintf(stderr, "vnect eval: %s\n", status.ToString().c_str());
+  return 1;
+}
+
+nlohmann::json ToJson(const SequenceMetrics& m, const EvalOptions& options) {
+  return {
+      {"truth_frames", m.truth_frames},
+      {"matched_frames", m.matched_frames},
+      {"missing_frames", m.missing_frames},
+      {"missing_frame_numbers", m.missing_frame_numbers},
+      {"extra_pred_frames", m.extra_pred_frames},
+      {"mpjpe_mm", m.mpjpe_mm},
+      {"root_relative_mpjpe_mm", m.root_relative_mpjpe_mm},
+      {"pa_mpjpe_mm", m.pa_mpjpe_mm},
+      {"pck", m.pck},
+      {"pck_threshold_mm", options.pck_threshold_mm},
+      {"auc", m.auc},
+      {"accel_error_mm_per_frame2", m.accel_error_mm_per_frame2},
+      {"accel_frames", m.accel_frames},
+      {"bone_length_std_mean_mm", m.bone_length_std_mean_mm},
+      {"bone_length_std_max_mm", m.bone_length_std_max_mm},
+      {"root_depth_error_mm", m.root_depth_error_mm},
+  };
+}
+
+int RunEval(int argc, char** argv) {
+  CLI::App app(
+      "Compare predicted poses with the truth on the MPI-INF-3DHP 14-joint set: MPJPE (global, "
+      "root-relative, Procrustes-aligned), 3D PCK and AUC, acceleration error, bone-length "
+      "stability, root depth error.");
+  std::string pred_path, truth_path;
+  bool as_json = false;
+  EvalOptions options;
+  app.add_option("--pred", pred_path, "predicted poses (pose lines, e.g. from vnect fit)")->required();
+  app.add_option("--truth", truth_path, "true poses (pose lines, e.g. from vnect synth)")->required();
+  app.add_option("--pck-mm", options.pck_threshold_mm, "PCK threshold, mm")->capture_default_str();
+  app.add_flag("--json", as_json, "print one JSON object instead of a table");
+  CLI11_PARSE(app, argc, argv);
+
+  StatusOr<std::vector<SkeletonPose>> pred = ReadPoses(pred_path);
+  if (!pred.ok()) return Fail(pred.status());
+  StatusOr<std::vector<SkeletonPose>> truth = ReadPoses(truth_path);
+  if (!truth.ok()) return Fail(truth.status());
+  StatusOr<SequenceMetrics> m = EvaluateSequence(*pred, *truth, options);
+  if (!m.ok()) return Fail(m.status().WithContext(pred_path + " vs " + truth_path));
+
+  if (as_json) {
+    std::printf("%s\n", ToJson(*m, options).dump().c_str());
+    return 0;
+  }
+  std::printf("frames: %d truth, %d matched, %d missing in pred, %d extra in pred\n",
+              m->truth_frames, m->matched_frames, m->missing_frames, m->extra_pred_frames);
+  if (m->missing_frames > 0) {
+    std::printf("missing frames:");
+    for (size_t i = 0; i < m->missing_frame_numbers.size() && i < 20; ++i) {
+      std::printf(" %lld", static_cast<long long>(m->missing_frame_numbers[i]));
+    }
+    std::printf(m->missing_frames > 20 ? " ...\n" : "\n");
+  }
+  std::printf("MPJPE (global, camera space)   %9.2f mm\n", m->mpjpe_mm);
+  std::printf("MPJPE (root-relative)          %9.2f mm\n", m->root_relative_mpjpe_mm);
+  std::printf("PA-MPJPE                       %9.2f mm\n", m->pa_mpjpe_mm);
+  std::printf("3D PCK@%.0f mm                  %9.2f %%\n", options.pck_threshold_mm, 100 * m->pck);
+  std::printf("AUC (0..150 mm)                %9.2f %%\n", 100 * m->auc);
+  std::printf("acceleration error             %9.3f mm/frame^2 (%d frames)\n",
+              m->accel_error_mm_per_frame2, m->accel_frames);
+  std::printf("bone length std (mean / max)   %9.3f / %.3f mm\n", m->bone_length_std_mean_mm,
+              m->bone_length_std_max_mm);
+  std::printf("root depth error               %9.2f mm\n", m->root_depth_error_mm);
+  return 0;
+}
+
+}  // namespace
+
+VNECT_REGISTER_COMMAND("eval", "pose accuracy and smoothness metrics against the truth", RunEval);
+
+}  // namespace vnect::app
