@@ -154,8 +154,10 @@ Status XnnpackExecutor::BuildSegment(size_t begin, size_t end) {
     VNECT_RETURN_IF_ERROR(DefineOp(subgraph.get(), op, i, ids));
   }
   xnn_runtime_t runtime = nullptr;
+  // Workers yield after the last op so they do not spin on cores the rest of the frame needs.
+  const uint32_t flags = threadpool_ ? XNN_FLAG_YIELD_WORKERS : 0;
   VNECT_RETURN_IF_ERROR(XnnStatus(
-      xnn_create_runtime_v2(subgraph.get(), threadpool_.get(), 0, &runtime), "the runtime"));
+      xnn_create_runtime_v2(subgraph.get(), threadpool_.get(), flags, &runtime), "the runtime"));
   Step step;
   step.runtime.reset(runtime);
   VNECT_RETURN_IF_ERROR(XnnStatus(xnn_setup_runtime(runtime, externals.size(), externals.data()),
