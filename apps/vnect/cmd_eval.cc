@@ -2,9 +2,8 @@
 // metrics (docs/data_formats.md, "vnect eval").
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "command_registry.h"
 #include "vnect/eval/metrics.h"
@@ -47,8 +46,10 @@ int RunEval(int argc, char** argv) {
   std::string pred_path, truth_path;
   bool as_json = false;
   EvalOptions options;
-  app.add_option("--pred", pred_path, "predicted poses (pose lines, e.g. from vnect fit)")->required();
-  app.add_option("--truth", truth_path, "true poses (pose lines, e.g. from vnect synth)")->required();
+  app.add_option("--pred", pred_path, "predicted poses (pose lines, e.g. from vnect fit)")
+      ->required();
+  app.add_option("--truth", truth_path, "true poses (pose lines, e.g. from vnect synth)")
+      ->required();
   app.add_option("--pck-mm", options.pck_threshold_mm, "PCK threshold, mm")->capture_default_str();
   app.add_flag("--json", as_json, "print one JSON object instead of a table");
   CLI11_PARSE(app, argc, argv);

@@ -47,7 +47,7 @@ int RunSynth(int argc, char** argv) {
   app.add_option("--azimuth-deg", options.camera.azimuth_deg,
                  "camera position around the person (0 = in front at the first frame)")
       ->capture_default_str();
-  app.add_option("--fps", options.fps, "output rate, Hz (0 = the clip's; at most the clip's)")
+  app.add_option("--fps", options.fps, "output rate, Hz (0 or above the clip's rate = the clip's)")
       ->capture_default_str();
   app.add_option("--bvh-fps", bvh_fps, "override the BVH file's frame rate, Hz (0 = the file's)");
   app.add_option("--unit-mm", clip_options.unit_mm, "millimetres per BVH unit (0 = detect)");
@@ -101,8 +101,8 @@ int RunSynth(int argc, char** argv) {
                "vnect synth: %s: rig %s, unit %s, %zu frames at %.3g Hz (clip %.3g Hz); camera "
                "fx %.1f px, %dx%d, pelvis %.0f mm away at frame 0\n",
                bvh_path.c_str(), clip->rig.c_str(), clip->unit_name.c_str(), seq->truth.size(),
-               options.fps > 0 ? options.fps : 1.0 / clip->frame_time_s, 1.0 / clip->frame_time_s,
-               seq->camera.fx(), seq->camera.width(), seq->camera.height(), first.root_mm.norm());
+               seq->fps, 1.0 / clip->frame_time_s, seq->camera.fx(), seq->camera.width(),
+               seq->camera.height(), first.root_mm.norm());
   return 0;
 }
 

@@ -1,9 +1,8 @@
 #include "vnect/eval/metrics.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <map>
-
-#include <Eigen/Geometry>
 
 namespace vnect {
 
@@ -31,7 +30,8 @@ Joints3D ProcrustesAligned(const Joints3D& pred, const Joints3D& truth,
   const Eigen::Matrix4d truth_from_pred = Eigen::umeyama(src, dst, /*with_scaling=*/true);
   Joints3D out;
   for (int j = 0; j < kNumJoints; ++j) {
-    out[j] = truth_from_pred.topLeftCorner<3, 3>() * pred[j] + truth_from_pred.topRightCorner<3, 1>();
+    out[j] =
+        truth_from_pred.topLeftCorner<3, 3>() * pred[j] + truth_from_pred.topRightCorner<3, 1>();
   }
   return out;
 }
@@ -78,7 +78,8 @@ StatusOr<SequenceMetrics> EvaluateSequence(const std::vector<SkeletonPose>& pred
     }
     matched.emplace_back(it->second, &g);
   }
-  for (const auto& [frame, p] : pred_by_frame) m.extra_pred_frames += truth_frames.count(frame) ? 0 : 1;
+  for (const auto& [frame, p] : pred_by_frame)
+    m.extra_pred_frames += truth_frames.count(frame) ? 0 : 1;
   m.matched_frames = static_cast<int>(matched.size());
   m.missing_frames = static_cast<int>(m.missing_frame_numbers.size());
   if (matched.empty()) {
@@ -97,8 +98,8 @@ StatusOr<SequenceMetrics> EvaluateSequence(const std::vector<SkeletonPose>& pred
     double auc = 0.0;
     for (const double t : auc_thresholds_mm) auc += PckFraction(p_rel, g_rel, t);
     m.auc += auc / static_cast<double>(auc_thresholds_mm.size());
-    m.root_depth_error_mm += std::abs(p->joints_3d_global_mm[kRootJoint].z() -
-                                      g->joints_3d_global_mm[kRootJoint].z());
+    m.root_depth_error_mm +=
+        std::abs(p->joints_3d_global_mm[kRootJoint].z() - g->joints_3d_global_mm[kRootJoint].z());
   }
   const double n = static_cast<double>(matched.size());
   m.mpjpe_mm /= n;

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vnect/core/joints.h"
 #include "vnect/core/observation.h"
@@ -46,8 +45,8 @@ struct EvalOptions {
 // the 14 evaluation joints. See docs/data_formats.md ("vnect eval") for the precise definitions.
 struct SequenceMetrics {
   int truth_frames = 0;
-  int matched_frames = 0;   // Truth frames with a tracked pred frame of the same number.
-  int missing_frames = 0;   // Truth frames without one (not fatal; excluded from the means).
+  int matched_frames = 0;     // Truth frames with a tracked pred frame of the same number.
+  int missing_frames = 0;     // Truth frames without one (not fatal; excluded from the means).
   int extra_pred_frames = 0;  // Pred frames whose number is not in the truth.
   std::vector<int64_t> missing_frame_numbers;
 

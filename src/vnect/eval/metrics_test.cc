@@ -1,9 +1,9 @@
 #include "vnect/eval/metrics.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <cmath>
 
 namespace vnect {
 namespace {
@@ -34,7 +34,8 @@ TEST(Metrics, ProcrustesRemovesRotationTranslationAndScale) {
   const Eigen::Matrix3d r =
       Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
   Joints3D pred;
-  for (int j = 0; j < kNumJoints; ++j) pred[j] = 1.3 * (r * truth[j]) + Eigen::Vector3d(5, -7, 2000);
+  for (int j = 0; j < kNumJoints; ++j)
+    pred[j] = 1.3 * (r * truth[j]) + Eigen::Vector3d(5, -7, 2000);
   EXPECT_GT(MeanJointError(pred, truth), 100.0);
   EXPECT_NEAR(MeanJointError(ProcrustesAligned(pred, truth), truth), 0.0, 1e-9);
 }
@@ -79,7 +80,7 @@ TEST(EvaluateSequence, HandComputedCase) {
     truth.push_back(PoseAt(f, g));
     pred.push_back(PoseAt(f, Shifted(g, {f == 2 ? 60.0 : 0.0, 0, 100})));
   }
-  pred.erase(pred.begin() + 4);  // Frame 4 missing from pred.
+  pred.erase(pred.begin() + 4);           // Frame 4 missing from pred.
   pred.push_back(PoseAt(9, SomePose()));  // A frame the truth lacks.
   const auto m = EvaluateSequence(pred, truth);
   ASSERT_TRUE(m.ok()) << m.status().ToString();

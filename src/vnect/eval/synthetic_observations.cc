@@ -140,20 +140,14 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
   VNECT_RETURN_IF_ERROR(options.Validate());
   if (clip.frames_mm.empty()) return InvalidArgumentError(clip.path + ": the clip has no frames");
   if (!(clip.frame_time_s > 0)) return InvalidArgumentError(clip.path + ": frame time must be > 0");
-  VNECT_ASSIGN_OR_RETURN(PinholeCamera camera,
-                         PinholeCamera::FromVerticalFov(options.camera.vertical_fov_deg,
-                                                        options.camera.width, options.camera.height));
+  VNECT_ASSIGN_OR_RETURN(PinholeCamera camera, PinholeCamera::FromVerticalFov(
+                                                   options.camera.vertical_fov_deg,
+                                                   options.camera.width, options.camera.height));
   VNECT_ASSIGN_OR_RETURN(const CameraPlacement placement,
                          PlaceCamera(clip.frames_mm, camera, options.camera));
 
   const double clip_fps = 1.0 / clip.frame_time_s;
-  const double fps = options.fps > 0 ? options.fps : clip_fps;
-  if (fps > clip_fps * (1.0 + 1e-6)) {
-    return InvalidArgumentError("--fps " + std::to_string(fps) + " exceeds the clip's rate " +
-                                std::to_string(clip_fps) +
-                                " Hz; frames are never interpolated (if the file's Frame Time is "
-                                "wrong, override it)");
-  }
+  const double fps = options.fps > 0 ? std::min(options.fps, clip_fps) : clip_fps;
 
   const SynthNoiseOptions& noise = options.noise;
   std::mt19937_64 rng(noise.seed);
@@ -164,11 +158,12 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
   std::array<Eigen::Vector2d, kNumJoints> error_2d;  // AR(1) states, px.
   std::array<Eigen::Vector3d, kNumJoints> error_3d;  // mm.
 
-  SyntheticSequence out{camera, {}, {}};
+  SyntheticSequence out{camera, fps, {}, {}};
   for (int64_t k = 0;; ++k) {
     const int64_t source = std::llround(static_cast<double>(k) * clip_fps / fps);
     if (source >= static_cast<int64_t>(clip.frames_mm.size())) break;
-    const int64_t timestamp_us = std::llround(static_cast<double>(source) * clip.frame_time_s * 1e6);
+    const int64_t timestamp_us =
+        std::llround(static_cast<double>(source) * clip.frame_time_s * 1e6);
 
     SkeletonPose truth;
     truth.frame = k;
@@ -208,11 +203,11 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
       p3 = truth.joints_3d_mm[j] + error_3d[j];
       kp.confidence = 0.7 + 0.3 * d.confidence_u;
       if (d.outlier_u < noise.outlier_rate) {
-        const double px = noise.outlier_min_px +
-                          (noise.outlier_max_px - noise.outlier_min_px) * d.outlier_px_u;
+        const double px =
+            noise.outlier_min_px + (noise.outlier_max_px - noise.outlier_min_px) * d.outlier_px_u;
         kp.px += px * Eigen::Vector2d(std::cos(d.outlier_angle_rad), std::sin(d.outlier_angle_rad));
-        const double mm = noise.outlier_min_mm +
-                          (noise.outlier_max_mm - noise.outlier_min_mm) * d.outlier_mm_u;
+        const double mm =
+            noise.outlier_min_mm + (noise.outlier_max_mm - noise.outlier_min_mm) * d.outlier_mm_u;
         const Eigen::Vector3d dir = d.outlier_dir_3d.norm() > 1e-9 ? d.outlier_dir_3d.normalized()
                                                                    : Eigen::Vector3d::UnitX();
         p3 += mm * dir;

@@ -17,10 +17,10 @@ namespace vnect {
 // stays inside the image margin.
 struct SynthCameraOptions {
   double vertical_fov_deg = PinholeCamera::kDefaultVerticalFovDeg;  // (0, 180).
-  int width = 1280;                // Image size, pixels.
+  int width = 1280;                                                 // Image size, pixels.
   int height = 720;
-  double azimuth_deg = 0.0;        // Camera position around the person; 0 = in front, 90 = left.
-  double margin_fraction = 0.05;   // Keep every joint this fraction of the image size inside.
+  double azimuth_deg = 0.0;       // Camera position around the person; 0 = in front, 90 = left.
+  double margin_fraction = 0.05;  // Keep every joint this fraction of the image size inside.
 
   Status Validate() const;
 };
@@ -41,15 +41,15 @@ struct SynthCameraOptions {
 //   numbers are written as 0 and carry no information. The pelvis's 3D stays 0 (root-relative).
 // * Confidence of a normal joint: uniform in [0.7, 1.0].
 struct SynthNoiseOptions {
-  double keypoint_sigma_px = 4.0;    // 2D Gaussian σ per axis, px; >= 0.
-  double joint_sigma_xy_mm = 25.0;   // 3D Gaussian σ along camera x and y, mm; >= 0.
-  double joint_sigma_z_mm = 50.0;    // 3D Gaussian σ along camera z (depth), mm; >= 0.
-  double temporal_correlation = 0.5; // AR(1) coefficient of the Gaussian terms, [0, 1).
-  double outlier_rate = 0.03;        // Probability per joint and frame, [0, 1].
-  double outlier_min_px = 40.0, outlier_max_px = 120.0;  // 2D outlier displacement range.
-  double outlier_min_mm = 150.0, outlier_max_mm = 400.0; // 3D outlier displacement range.
-  double missing_rate = 0.02;        // Probability per joint and frame, [0, 1].
-  uint64_t seed = 1;                 // Same seed, same options, same clip: same output.
+  double keypoint_sigma_px = 4.0;     // 2D Gaussian σ per axis, px; >= 0.
+  double joint_sigma_xy_mm = 25.0;    // 3D Gaussian σ along camera x and y, mm; >= 0.
+  double joint_sigma_z_mm = 50.0;     // 3D Gaussian σ along camera z (depth), mm; >= 0.
+  double temporal_correlation = 0.5;  // AR(1) coefficient of the Gaussian terms, [0, 1).
+  double outlier_rate = 0.03;         // Probability per joint and frame, [0, 1].
+  double outlier_min_px = 40.0, outlier_max_px = 120.0;   // 2D outlier displacement range.
+  double outlier_min_mm = 150.0, outlier_max_mm = 400.0;  // 3D outlier displacement range.
+  double missing_rate = 0.02;  // Probability per joint and frame, [0, 1].
+  uint64_t seed = 1;           // Same seed, same options, same clip: same output.
 
   Status Validate() const;
 };
@@ -57,8 +57,9 @@ struct SynthNoiseOptions {
 struct SynthOptions {
   SynthCameraOptions camera;
   SynthNoiseOptions noise;
-  // Output rate, Hz; 0 = the clip's. Must not exceed the clip's rate: frames are taken from the
-  // clip (nearest frame to each output time), never interpolated, so the truth stays exact mocap.
+  // Output rate, Hz; 0 = the clip's. A rate above the clip's is lowered to the clip's: frames are
+  // taken from the clip (nearest frame to each output time), never interpolated, so the truth
+  // stays exact mocap.
   double fps = 30.0;
 
   Status Validate() const;
@@ -66,6 +67,7 @@ struct SynthOptions {
 
 struct SyntheticSequence {
   PinholeCamera camera;
+  double fps = 0.0;                       // The output rate used.
   std::vector<Observation> observations;  // What `vnect fit` reads.
   // Exact poses: joints_3d_global_mm (camera space), root_mm, joints_3d_mm; rotations identity.
   std::vector<SkeletonPose> truth;

@@ -1,9 +1,9 @@
 #include "vnect/eval/synthetic_observations.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace vnect {
 namespace {
@@ -16,8 +16,11 @@ MocapClip LoadShared(const std::string& file) {
 
 SynthOptions NoiseFree() {
   SynthOptions options;
-  options.noise = {.keypoint_sigma_px = 0, .joint_sigma_xy_mm = 0, .joint_sigma_z_mm = 0,
-                   .outlier_rate = 0, .missing_rate = 0};
+  options.noise = {.keypoint_sigma_px = 0,
+                   .joint_sigma_xy_mm = 0,
+                   .joint_sigma_z_mm = 0,
+                   .outlier_rate = 0,
+                   .missing_rate = 0};
   return options;
 }
 
@@ -42,8 +45,9 @@ TEST(Synthesize, NoiseFreeObservationsAreExactProjectionsInsideTheImage) {
       min_v = std::min(min_v, uv.y()), max_v = std::max(max_v, uv.y());
     }
     // Bone lengths of the truth are the clip's (a rigid camera transform).
-    EXPECT_NEAR((truth.joints_3d_global_mm[kLeftKnee] - truth.joints_3d_global_mm[kLeftAnkle]).norm(),
-                (clip.frames_mm[f][kLeftKnee] - clip.frames_mm[f][kLeftAnkle]).norm(), 1e-9);
+    EXPECT_NEAR(
+        (truth.joints_3d_global_mm[kLeftKnee] - truth.joints_3d_global_mm[kLeftAnkle]).norm(),
+        (clip.frames_mm[f][kLeftKnee] - clip.frames_mm[f][kLeftAnkle]).norm(), 1e-9);
   }
   // Inside the 5 % margin, and the camera as close as that allows: one side touches it.
   EXPECT_GE(min_u, 64.0 - 1e-6);
@@ -68,8 +72,11 @@ TEST(Synthesize, ResamplesToTheRequestedRateWithoutInterpolating) {
     const int64_t dt_us = seq->truth[k].timestamp_us - seq->truth[k - 1].timestamp_us;
     EXPECT_NEAR(dt_us, 33'333, 1);
   }
-  options.fps = 240.0;
-  EXPECT_FALSE(Synthesize(clip, options).ok());
+  options.fps = 240.0;  // Above the clip's 120: lowered to it.
+  const auto full = Synthesize(clip, options);
+  ASSERT_TRUE(full.ok());
+  EXPECT_DOUBLE_EQ(full->fps, 1.0 / clip.frame_time_s);
+  EXPECT_EQ(full->truth.size(), clip.frames_mm.size());
 }
 
 TEST(Synthesize, SameSeedSameOutputOtherSeedOther) {
@@ -113,7 +120,8 @@ TEST(Synthesize, DefaultNoiseHasTheDocumentedStatistics) {
         lag1 += e.x() * previous_error.x();
         previous_error = e;
       }
-      const Eigen::Vector3d e3 = seq->observations[f].joints_3d_mm[j] - seq->truth[f].joints_3d_mm[j];
+      const Eigen::Vector3d e3 =
+          seq->observations[f].joints_3d_mm[j] - seq->truth[f].joints_3d_mm[j];
       sum_sq_x += e3.x() * e3.x();
       sum_sq_z += e3.z() * e3.z();
     }

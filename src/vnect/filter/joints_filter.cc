@@ -29,7 +29,8 @@ Joints3D Joints3DFilter::Filter(const Joints3D& joints_mm, int64_t timestamp_us,
   }
   filters_.Filter(values, timestamp_us, values, mask);
   Joints3D out;
-  for (int j = 0; j < kNumJoints; ++j) out[j] = {values[3 * j], values[3 * j + 1], values[3 * j + 2]};
+  for (int j = 0; j < kNumJoints; ++j)
+    out[j] = {values[3 * j], values[3 * j + 1], values[3 * j + 2]};
   return out;
 }
 

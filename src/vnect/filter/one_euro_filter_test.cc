@@ -1,13 +1,13 @@
 #include "vnect/filter/one_euro_filter.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace vnect {
 namespace {
@@ -37,8 +37,8 @@ std::vector<Sample> ReadGroundTruth() {
 TEST(OneEuroFilter, ReproducesAuthorsGroundTruth) {
   const std::vector<Sample> samples = ReadGroundTruth();
   ASSERT_EQ(samples.size(), 1200u);
-  OneEuroFilter filter({.min_cutoff_hz = 1.0, .beta = 0.1, .d_cutoff_hz = 1.0,
-                        .initial_rate_hz = 120.0});
+  OneEuroFilter filter(
+      {.min_cutoff_hz = 1.0, .beta = 0.1, .d_cutoff_hz = 1.0, .initial_rate_hz = 120.0});
   double max_error = 0.0;
   for (const Sample& s : samples) {
     const double out = filter.Filter(s.noisy, std::llround(s.t_s * 1e6));

@@ -15,8 +15,8 @@ std::string TempPath(const std::string& path) { return path + ".tmp"; }
 StatusOr<AtomicOutputFile> AtomicOutputFile::Open(const std::string& path) {
   auto stream = std::make_unique<std::ofstream>(TempPath(path), std::ios::binary | std::ios::trunc);
   if (!stream->is_open()) {
-    return NotFoundError("cannot create output file '" + TempPath(path) +
-                         "': " + std::strerror(errno) + " (does its folder exist and is it writable?)");
+    return NotFoundError("cannot create output file '" + TempPath(path) + "': " +
+                         std::strerror(errno) + " (does its folder exist and is it writable?)");
   }
   return AtomicOutputFile(path, std::move(stream));
 }

@@ -1,11 +1,11 @@
 #include "vnect/io/atomic_output_file.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace vnect {
 namespace {

@@ -66,12 +66,14 @@ class Tokenizer {
     while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
     token_line_ = line_;
     std::string_view rest = text_.substr(start, pos_ - start);
-    while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back()))) rest.remove_suffix(1);
+    while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back())))
+      rest.remove_suffix(1);
     return rest;
   }
 
   Status Error(const std::string& what, std::string_view got) const {
-    std::string message = name_ + ":" + std::to_string(token_line_) + ": expected " + what + ", got ";
+    std::string message =
+        name_ + ":" + std::to_string(token_line_) + ": expected " + what + ", got ";
     if (got.empty()) {
       message += "end of file";
     } else {
@@ -132,7 +134,8 @@ Status ParseJointBody(Tokenizer& tokens, int parent, std::string name, BvhClip& 
         return tokens.Error("one CHANNELS line in joint '" + clip.joints[index].name + "'", token);
       }
       VNECT_ASSIGN_OR_RETURN(const int count, tokens.NextInt());
-      if (count < 0 || count > 6) return tokens.Error("a channel count of 0 to 6", std::to_string(count));
+      if (count < 0 || count > 6)
+        return tokens.Error("a channel count of 0 to 6", std::to_string(count));
       clip.joints[index].first_channel = clip.num_channels;
       for (int i = 0; i < count; ++i) {
         const std::string_view channel_name = tokens.Next();
@@ -155,8 +158,8 @@ Status ParseJointBody(Tokenizer& tokens, int parent, std::string name, BvhClip& 
     } else if (token == "}") {
       return OkStatus();
     } else {
-      return tokens.Error("CHANNELS, JOINT, End Site or '}' in joint '" + clip.joints[index].name + "'",
-                          token);
+      return tokens.Error(
+          "CHANNELS, JOINT, End Site or '}' in joint '" + clip.joints[index].name + "'", token);
     }
   }
 }
@@ -202,7 +205,8 @@ StatusOr<BvhClip> ParseBvh(std::string_view text, const std::string& name) {
   VNECT_RETURN_IF_ERROR(ParseJointBody(tokens, -1, root_name, clip));
   {
     const std::string_view token = tokens.Next();
-    if (token == "ROOT") return tokens.Error("one ROOT (several skeletons are not supported)", token);
+    if (token == "ROOT")
+      return tokens.Error("one ROOT (several skeletons are not supported)", token);
     if (token != "MOTION") return tokens.Error("'MOTION' after the hierarchy", token);
   }
   VNECT_RETURN_IF_ERROR(tokens.Expect("Frames:"));
@@ -255,10 +259,17 @@ std::vector<Eigen::Isometry3d> BvhForwardKinematics(const BvhClip& clip, int fra
     for (size_t c = 0; c < joint.channels.size(); ++c) {
       const double v = values[joint.first_channel + c];
       switch (joint.channels[c]) {
-        case BvhChannel::kXposition: translation.x() = v; break;
-        case BvhChannel::kYposition: translation.y() = v; break;
-        case BvhChannel::kZposition: translation.z() = v; break;
-        default: rotation = rotation * AxisRotation(joint.channels[c], v);
+        case BvhChannel::kXposition:
+          translation.x() = v;
+          break;
+        case BvhChannel::kYposition:
+          translation.y() = v;
+          break;
+        case BvhChannel::kZposition:
+          translation.z() = v;
+          break;
+        default:
+          rotation = rotation * AxisRotation(joint.channels[c], v);
       }
     }
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();

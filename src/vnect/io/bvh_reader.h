@@ -1,13 +1,12 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "vnect/core/status.h"
 
@@ -18,11 +17,11 @@ enum class BvhChannel { kXposition, kYposition, kZposition, kXrotation, kYrotati
 
 struct BvhJoint {
   std::string name;
-  int parent = -1;                                 // Index into BvhClip::joints; -1 for the root.
+  int parent = -1;                                   // Index into BvhClip::joints; -1 for the root.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // In the parent's frame, file units.
-  std::vector<BvhChannel> channels;                // 0, 3 or 6 (any order, any subset).
-  int first_channel = 0;                           // Column of channels[0] in a frame row.
-  std::optional<Eigen::Vector3d> end_site;         // "End Site" OFFSET, in this joint's frame.
+  std::vector<BvhChannel> channels;                  // 0, 3 or 6 (any order, any subset).
+  int first_channel = 0;                             // Column of channels[0] in a frame row.
+  std::optional<Eigen::Vector3d> end_site;           // "End Site" OFFSET, in this joint's frame.
 };
 
 // A BVH file as written: the hierarchy in file order (parents before children) and the raw
@@ -31,10 +30,12 @@ struct BvhClip {
   std::string path;
   std::vector<BvhJoint> joints;
   int num_channels = 0;
-  double frame_time_s = 0.0;  // As the file says; it may be wrong (see docs/data_formats.md).
+  double frame_time_s = 0.0;   // As the file says; it may be wrong (see docs/data_formats.md).
   std::vector<double> motion;  // num_frames() × num_channels, row-major.
 
-  int num_frames() const { return num_channels == 0 ? 0 : static_cast<int>(motion.size() / num_channels); }
+  int num_frames() const {
+    return num_channels == 0 ? 0 : static_cast<int>(motion.size() / num_channels);
+  }
   std::span<const double> frame(int index) const;
   // Index of the joint with this exact name, or -1.
   int FindJoint(std::string_view name) const;

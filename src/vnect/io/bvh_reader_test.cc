@@ -1,9 +1,9 @@
 #include "vnect/io/bvh_reader.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace vnect {
 namespace {
@@ -70,7 +70,8 @@ std::string TinyWith(const std::string& from, const std::string& to) {
 TEST(BvhReader, MalformedFilesNameTheLine) {
   const std::pair<std::string, std::string> cases[] = {
       {TinyWith("OFFSET 0 -10 0", "OFFSET 0 x 0"), "tiny.bvh:8: expected a finite number, got 'x'"},
-      {TinyWith("Xrotation Yrotation Zrotation", "Qrotation Yrotation Zrotation"), "tiny.bvh:9: expected a channel name"},
+      {TinyWith("Xrotation Yrotation Zrotation", "Qrotation Yrotation Zrotation"),
+       "tiny.bvh:9: expected a channel name"},
       {TinyWith("1 2 3 90 0 0 0 0 90\n", "1 2 3 90 0\n"),
        "truncated: 'Frames: 2' but the data ends in frame 2"},
       {std::string(kTinyBvh) + "7\n", "expected end of file after 2 frames"},

@@ -108,8 +108,8 @@ StatusOr<double> GetFiniteDouble(const nlohmann::json& value, const std::string&
 
 template <int Dims>
 StatusOr<Eigen::Matrix<double, Dims, 1>> GetVector(const nlohmann::json& value,
-                                                    const std::string& field,
-                                                    const Location& where) {
+                                                   const std::string& field,
+                                                   const Location& where) {
   if (!value.is_array() || value.size() != Dims) {
     return FieldError(where, field,
                       "expected an array of " + std::to_string(Dims) + " numbers, got " +
@@ -131,9 +131,9 @@ StatusOr<std::array<Eigen::Matrix<double, Dims, 1>, kNumJoints>> GetJointArray(
   if (it == object.end()) return FieldError(where, key, "missing");
   if (!it->is_array()) return FieldError(where, key, "expected an array of joints");
   if (it->size() != kNumJoints) {
-    return FieldError(where, key,
-                      "expected " + std::to_string(kNumJoints) + " joints, got " +
-                          std::to_string(it->size()));
+    return FieldError(
+        where, key,
+        "expected " + std::to_string(kNumJoints) + " joints, got " + std::to_string(it->size()));
   }
   std::array<Eigen::Matrix<double, Dims, 1>, kNumJoints> out;
   for (int j = 0; j < kNumJoints; ++j) {

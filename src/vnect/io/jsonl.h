@@ -1,15 +1,14 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "vnect/core/joints.h"
 #include "vnect/core/status.h"
@@ -69,8 +68,7 @@ StatusOr<std::array<Eigen::Matrix<double, Dims, 1>, kNumJoints>> GetJointArray(
 // Reads a fixed-size array of finite numbers (e.g. "root_mm": [x, y, z]).
 template <int Dims>
 StatusOr<Eigen::Matrix<double, Dims, 1>> GetVector(const nlohmann::json& value,
-                                                    const std::string& field,
-                                                    const Location& where);
+                                                   const std::string& field, const Location& where);
 
 // Rounds to a fixed number of decimals, so lines stay short and diffable; 3 decimals keep
 // positions to 1 µm and pixels to 1/1000 px, far below any error the pipeline can reach.
@@ -85,8 +83,8 @@ nlohmann::json VectorToJson(const Eigen::Matrix<double, Dims, 1>& v, int decimal
 }
 
 template <int Dims>
-nlohmann::json JointArrayToJson(const std::array<Eigen::Matrix<double, Dims, 1>, kNumJoints>& joints,
-                                int decimals = 3) {
+nlohmann::json JointArrayToJson(
+    const std::array<Eigen::Matrix<double, Dims, 1>, kNumJoints>& joints, int decimals = 3) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& j : joints) out.push_back(VectorToJson<Dims>(j, decimals));
   return out;

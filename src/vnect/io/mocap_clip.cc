@@ -27,9 +27,18 @@ constexpr Source X(std::string_view name, double mm) { return {Source::kExtend, 
 constexpr double kHeadTopAboveSkullBaseMm = 200.0;
 constexpr double kHandBeyondWristMm = 80.0;
 
+struct Unit {
+  std::string_view name;
+  double mm;
+};
+
+constexpr Unit kCentimetre{"cm", 10.0};
+constexpr Unit kCmuUnit{"cmu (inch/0.45)", 25.4 / 0.45};  // CMU's asf2bvh scale.
+
 struct Rig {
   std::string_view name;
-  std::string_view signature;  // A joint name only this family has.
+  std::string_view signature;             // A joint name only this family has.
+  Unit usual_unit;                        // What the family's exporters write.
   std::array<Source, kNumJoints> joints;  // In core/joints.h order.
 };
 
@@ -38,18 +47,22 @@ struct Rig {
 // r_toe, l_toe. The shoulder joints are the upper-arm heads (not the clavicles, which some rigs
 // call "Shoulder").
 const std::array<Rig, 7>& Rigs() {
+  // clang-format off
   static const std::array<Rig, 7> kRigs = {{
-      {"cmu31", "LeftUpLeg",  // CMU's asf2bvh naming; "LeftShoulder" is the clavicle here.
+      // CMU's asf2bvh naming; "LeftShoulder" is the clavicle here.
+      {"cmu31", "LeftUpLeg", kCmuUnit,
        {E("Head"), J("Neck1"), J("RightArm"), J("RightForeArm"), J("RightHand"), J("LeftArm"),
         J("LeftForeArm"), J("LeftHand"), J("RightUpLeg"), J("RightLeg"), J("RightFoot"),
         J("LeftUpLeg"), J("LeftLeg"), J("LeftFoot"), J("Hips"), J("Spine"), J("Head"),
         E("RFingers"), E("LFingers"), J("RightToeBase"), J("LeftToeBase")}},
-      {"cmu31_alt", "LeftCollar",  // CMU's second naming; "LeftShoulder" is the upper arm here.
+      // CMU's second naming; "LeftShoulder" is the upper arm here.
+      {"cmu31_alt", "LeftCollar", kCmuUnit,
        {E("Head"), J("Neck"), J("RightShoulder"), J("RightElbow"), J("RightWrist"),
         J("LeftShoulder"), J("LeftElbow"), J("LeftWrist"), J("RightHip"), J("RightKnee"),
         J("RightAnkle"), J("LeftHip"), J("LeftKnee"), J("LeftAnkle"), J("Hips"), J("Chest"),
         J("Head"), E("RFingers"), E("LFingers"), J("RightToe"), J("LeftToe")}},
-      {"character_creator", "CC_Base_Hip",
+      // Reallusion Character Creator (CMU motions retargeted): no head End Site.
+      {"character_creator", "CC_Base_Hip", kCentimetre,
        {X("CC_Base_Head", kHeadTopAboveSkullBaseMm), J("CC_Base_NeckTwist01"),
         J("CC_Base_R_Upperarm"), J("CC_Base_R_Forearm"), J("CC_Base_R_Hand"),
         J("CC_Base_L_Upperarm"), J("CC_Base_L_Forearm"), J("CC_Base_L_Hand"),
@@ -57,23 +70,27 @@ const std::array<Rig, 7>& Rigs() {
         J("CC_Base_L_Calf"), J("CC_Base_L_Foot"), J("CC_Base_Hip"), J("CC_Base_Spine02"),
         J("CC_Base_Head"), J("CC_Base_R_Mid1"), J("CC_Base_L_Mid1"), J("CC_Base_R_ToeBase"),
         J("CC_Base_L_ToeBase")}},
-      {"bandai_namco", "UpperLeg_L",  // Head and hand End Sites have zero length.
+      // Head and hand End Sites have zero length.
+      {"bandai_namco", "UpperLeg_L", kCentimetre,
        {X("Head", kHeadTopAboveSkullBaseMm), J("Neck"), J("UpperArm_R"), J("LowerArm_R"),
         J("Hand_R"), J("UpperArm_L"), J("LowerArm_L"), J("Hand_L"), J("UpperLeg_R"),
         J("LowerLeg_R"), J("Foot_R"), J("UpperLeg_L"), J("LowerLeg_L"), J("Foot_L"), J("Hips"),
         J("Spine"), J("Head"), X("Hand_R", kHandBeyondWristMm), X("Hand_L", kHandBeyondWristMm),
         J("Toes_R"), J("Toes_L")}},
-      {"secondlife", "lShldr",  // Poser/SecondLife naming, no toes: the foot's End Site is the toe.
+      // Poser/SecondLife naming, no toes: the foot's End Site is the toe.
+      {"secondlife", "lShldr", kCentimetre,
        {X("head", kHeadTopAboveSkullBaseMm), J("neck"), J("rShldr"), J("rForeArm"), J("rHand"),
         J("lShldr"), J("lForeArm"), J("lHand"), J("rThigh"), J("rShin"), J("rFoot"), J("lThigh"),
         J("lShin"), J("lFoot"), J("hip"), J("abdomen"), J("head"), J("rMid1"), J("lMid1"),
         E("rFoot"), E("lFoot")}},
-      {"makehuman", "lbuttock",  // MakeHuman's CMU-retarget rig (165 joints, face and toes).
+      // MakeHuman's CMU-retarget rig (165 joints, face and toes).
+      {"makehuman", "lbuttock", kCentimetre,
        {X("head", kHeadTopAboveSkullBaseMm), J("neck"), J("rshoulder"), J("relbow"), J("rhand"),
         J("lshoulder"), J("lelbow"), J("lhand"), J("rhip"), J("rknee"), J("rfoot"), J("lhip"),
         J("lknee"), J("lfoot"), J("hip"), J("abdomen"), J("head"), J("finger3-1.r"),
         J("finger3-1.l"), J("toe3-1.r"), J("toe3-1.l")}},
-      {"motionbuilder", "Character1_Hips",  // Head End Site has ~zero length, hand End Sites vary.
+      // Head End Site has ~zero length, hand End Sites vary.
+      {"motionbuilder", "Character1_Hips", kCentimetre,
        {X("Character1_Head", kHeadTopAboveSkullBaseMm), J("Character1_Neck"),
         J("Character1_RightArm"), J("Character1_RightForeArm"), J("Character1_RightHand"),
         J("Character1_LeftArm"), J("Character1_LeftForeArm"), J("Character1_LeftHand"),
@@ -83,6 +100,7 @@ const std::array<Rig, 7>& Rigs() {
         X("Character1_RightHand", kHandBeyondWristMm), X("Character1_LeftHand", kHandBeyondWristMm),
         J("Character1_RightToeBase"), J("Character1_LeftToeBase")}},
   }};
+  // clang-format on
   return kRigs;
 }
 
@@ -99,7 +117,8 @@ StatusOr<std::array<ResolvedSource, kNumJoints>> Resolve(const BvhClip& bvh, con
     const Source& source = rig.joints[j];
     const int index = bvh.FindJoint(source.bvh_joint);
     const std::string what = std::string(kJointName[j]) + " (from '" +
-                             std::string(source.bvh_joint) + "', rig " + std::string(rig.name) + ")";
+                             std::string(source.bvh_joint) + "', rig " + std::string(rig.name) +
+                             ")";
     if (index < 0) {
       return InvalidArgumentError(bvh.path + ": joint '" + std::string(source.bvh_joint) +
                                   "' is missing, needed for " + what);
@@ -119,7 +138,8 @@ StatusOr<std::array<ResolvedSource, kNumJoints>> Resolve(const BvhClip& bvh, con
       case Source::kExtend:
         if (joint.offset.norm() == 0.0) {
           return InvalidArgumentError(bvh.path + ": joint '" + joint.name +
-                                      "' has a zero OFFSET, so its bone cannot be extended for " + what);
+                                      "' has a zero OFFSET, so its bone cannot be extended for " +
+                                      what);
         }
         out[j].point_in_joint = joint.offset.normalized() * (source.extend_mm / unit_mm);
         break;
@@ -133,7 +153,8 @@ Joints3D JointsInFile(const BvhClip& bvh, const std::array<ResolvedSource, kNumJ
                       int frame) {
   const std::vector<Eigen::Isometry3d> world = BvhForwardKinematics(bvh, frame);
   Joints3D out;
-  for (int j = 0; j < kNumJoints; ++j) out[j] = world[sources[j].bvh_joint] * sources[j].point_in_joint;
+  for (int j = 0; j < kNumJoints; ++j)
+    out[j] = world[sources[j].bvh_joint] * sources[j].point_in_joint;
   return out;
 }
 
@@ -150,29 +171,26 @@ double SkeletonSize(const Joints3D& p) {
                 Dist(p, kLeftHip, kLeftKnee) + Dist(p, kLeftKnee, kLeftAnkle));
 }
 
-struct Unit {
-  std::string_view name;
-  double mm;
-};
-
-Unit DetectUnit(double size_in_file_units) {
+// The file's unit. The rig family's usual unit is taken when it gives a human size (within 35 %
+// of the reference); otherwise the closest common unit within 20 %; otherwise the clip is scaled to
+// the reference size (e.g. cmu_secondlife/60_10_salsa_scaled.bvh, written at 1/128 scale).
+Unit DetectUnit(double size_in_file_units, const Unit& usual) {
+  const auto log_error = [&](const Unit& u) {
+    return std::abs(std::log(size_in_file_units * u.mm / kReferenceSizeMm));
+  };
+  if (log_error(usual) < std::log(1.35)) return usual;
   static constexpr std::array<Unit, 7> kUnits = {{{"mm", 1.0},
-                                                  {"cm", 10.0},
+                                                  kCentimetre,
                                                   {"dm", 100.0},
                                                   {"m", 1000.0},
                                                   {"inch", 25.4},
                                                   {"foot", 304.8},
-                                                  {"cmu (inch/0.45)", 25.4 / 0.45}}};
+                                                  kCmuUnit}};
   const Unit* best = &kUnits[0];
-  double best_error = INFINITY;
   for (const Unit& u : kUnits) {
-    const double error = std::abs(std::log(size_in_file_units * u.mm / kReferenceSizeMm));
-    if (error < best_error) {
-      best_error = error;
-      best = &u;
-    }
+    if (log_error(u) < log_error(*best)) best = &u;
   }
-  if (best_error < std::log(1.35)) return *best;
+  if (log_error(*best) < std::log(1.2)) return *best;
   return {"unknown (scaled to a 1.70 m person)", kReferenceSizeMm / size_in_file_units};
 }
 
@@ -206,7 +224,8 @@ double FloorHeight(const std::vector<Joints3D>& frames) {
   std::vector<double> lowest;
   lowest.reserve(frames.size());
   for (const Joints3D& p : frames) {
-    lowest.push_back(std::min({p[kLeftAnkle].y(), p[kRightAnkle].y(), p[kLeftToe].y(), p[kRightToe].y()}));
+    lowest.push_back(
+        std::min({p[kLeftAnkle].y(), p[kRightAnkle].y(), p[kLeftToe].y(), p[kRightToe].y()}));
   }
   const size_t k = lowest.size() / 20;
   std::nth_element(lowest.begin(), lowest.begin() + k, lowest.end());
@@ -215,7 +234,8 @@ double FloorHeight(const std::vector<Joints3D>& frames) {
 
 bool RootHasPositionChannels(const BvhJoint& root) {
   return std::any_of(root.channels.begin(), root.channels.end(), [](BvhChannel c) {
-    return c == BvhChannel::kXposition || c == BvhChannel::kYposition || c == BvhChannel::kZposition;
+    return c == BvhChannel::kXposition || c == BvhChannel::kYposition ||
+           c == BvhChannel::kZposition;
   });
 }
 
@@ -223,7 +243,8 @@ bool RootHasPositionChannels(const BvhJoint& root) {
 
 Status MocapClipOptions::Validate() const {
   if (!std::isfinite(unit_mm) || unit_mm < 0) {
-    return InvalidArgumentError("unit_mm must be >= 0 (0 = detect), got " + std::to_string(unit_mm));
+    return InvalidArgumentError("unit_mm must be >= 0 (0 = detect), got " +
+                                std::to_string(unit_mm));
   }
   if (!std::isfinite(frame_time_s) || frame_time_s < 0) {
     return InvalidArgumentError("frame_time_s must be >= 0 (0 = the file's), got " +
@@ -254,14 +275,15 @@ StatusOr<MocapClip> MocapClipFromBvh(const BvhClip& bvh, const MocapClipOptions&
   if (options.unit_mm == 0.0) {
     const double size = SkeletonSize(JointsInFile(bvh, sources, 0));
     if (!(size > 0)) return InvalidArgumentError(bvh.path + ": the skeleton has zero size");
-    unit = DetectUnit(size);
+    unit = DetectUnit(size, rig->usual_unit);
   }
   clip.unit_mm = unit.mm;
   clip.unit_name = unit.name;
   VNECT_ASSIGN_OR_RETURN(sources, Resolve(bvh, *rig, unit.mm));
 
   clip.frames_mm.reserve(bvh.num_frames());
-  for (int f = 0; f < bvh.num_frames(); ++f) clip.frames_mm.push_back(JointsInFile(bvh, sources, f));
+  for (int f = 0; f < bvh.num_frames(); ++f)
+    clip.frames_mm.push_back(JointsInFile(bvh, sources, f));
   const auto [up_from_file, up_name] = UpRotation(clip.frames_mm);
   clip.up_axis = up_name;
   for (Joints3D& p : clip.frames_mm) {

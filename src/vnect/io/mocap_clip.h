@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vnect/core/observation.h"
 #include "vnect/core/status.h"
@@ -41,11 +40,12 @@ struct MocapClip {
 // CMU 31-joint (both naming schemes), the 100-joint Character Creator rig, Bandai Namco 22-joint,
 // SecondLife / MakeHuman-style "hip/abdomen" rigs, and MotionBuilder "Character1_" rigs. Joints a
 // rig lacks (head_top, hands, toes where End Sites are missing or zero-length) are derived by
-// extending the joint's incoming bone (see the table in mocap_clip.cc). Units are detected by
-// comparing the skeleton's pelvis–neck + leg length with a 1.70 m person's (1340 mm) among
-// mm, cm, dm, m, inch, foot and CMU's inch/0.45; when none is within 35 %, the clip is scaled to
-// that size. The up axis is the file axis closest to the mean (head_top − ankles) direction. The
-// root's position channels replace its OFFSET unless adding it puts the feet nearer the floor.
+// extending the joint's incoming bone (see the table in mocap_clip.cc). Units: the skeleton's
+// pelvis–spine–neck + leg length is compared with a 1.70 m person's (1340 mm): the rig family's
+// usual unit (CMU: inch/0.45, the others: cm) if within 35 %, else the nearest of mm, cm, dm, m,
+// inch, foot within 20 %, else the clip is scaled to that size. The up axis is the file axis
+// closest to the mean (head_top − ankles) direction. The root's position channels replace its
+// OFFSET unless adding it puts the feet nearer the floor.
 StatusOr<MocapClip> MocapClipFromBvh(const BvhClip& bvh, const MocapClipOptions& options = {});
 StatusOr<MocapClip> LoadMocapClip(const std::string& path, const MocapClipOptions& options = {});
 

@@ -1,12 +1,12 @@
 #include "vnect/io/mocap_clip.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace vnect {
 namespace {
@@ -60,8 +60,8 @@ TEST(MocapClip, EverySharedClipGivesAnUprightHumanInMillimetres) {
       const double top = p[kHeadTop].y(), pelvis = p[kPelvis].y();
       if (top > pelvis && pelvis > std::max(p[kLeftAnkle].y(), p[kRightAnkle].y())) ++upright;
       knee_neck.push_back(0.5 * (Dist(p, kLeftKnee, kNeck) + Dist(p, kRightKnee, kNeck)));
-      lowest_foot.push_back(std::min({p[kLeftAnkle].y(), p[kRightAnkle].y(), p[kLeftToe].y(),
-                                      p[kRightToe].y()}));
+      lowest_foot.push_back(
+          std::min({p[kLeftAnkle].y(), p[kRightAnkle].y(), p[kLeftToe].y(), p[kRightToe].y()}));
       // Thighs, shins, upper arms and forearms are one bone in every rig: rigid.
       for (const Joint j : {kRightKnee, kRightAnkle, kLeftKnee, kLeftAnkle, kRightElbow,
                             kRightWrist, kLeftElbow, kLeftWrist}) {
@@ -100,6 +100,8 @@ TEST(MocapClip, DetectsUnitsPerRig) {
       {"cmu/cc_002_01.bvh", "cm"},
       {"bandai_namco/dataset-1_walk_normal_001.bvh", "cm"},
       {"more/mass_origin_unstated/kick.bvh", "cm"},
+      // Written at 1/128 scale: no common unit fits, so it is scaled to a 1.70 m person.
+      {"more/cmu_secondlife/60_10_salsa_scaled.bvh", "unknown (scaled to a 1.70 m person)"},
   };
   for (const auto& [file, unit] : cases) {
     const auto clip = LoadMocapClip(dir + file);

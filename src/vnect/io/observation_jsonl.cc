@@ -24,7 +24,8 @@ StatusOr<Observation> ObservationFromJson(const nlohmann::json& line, const Loca
   }
   obs.image_size = {(*size_it)[0].get<int>(), (*size_it)[1].get<int>()};
 
-  VNECT_ASSIGN_OR_RETURN(const auto keypoints, jsonl::GetJointArray<3>(line, "keypoints_2d", where));
+  VNECT_ASSIGN_OR_RETURN(const auto keypoints,
+                         jsonl::GetJointArray<3>(line, "keypoints_2d", where));
   for (int j = 0; j < kNumJoints; ++j) {
     const double conf = keypoints[j].z();
     if (conf < 0.0 || conf > 1.0) {
@@ -40,7 +41,8 @@ StatusOr<Observation> ObservationFromJson(const nlohmann::json& line, const Loca
 nlohmann::json ObservationToJson(const Observation& observation) {
   nlohmann::json keypoints = nlohmann::json::array();
   for (const Keypoint2D& k : observation.keypoints_2d) {
-    keypoints.push_back({jsonl::Round(k.px.x()), jsonl::Round(k.px.y()), jsonl::Round(k.confidence)});
+    keypoints.push_back(
+        {jsonl::Round(k.px.x()), jsonl::Round(k.px.y()), jsonl::Round(k.confidence)});
   }
   nlohmann::json out;
   out["frame"] = observation.frame;

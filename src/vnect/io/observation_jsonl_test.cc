@@ -1,11 +1,11 @@
 #include "vnect/io/observation_jsonl.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace vnect {
 namespace {
@@ -35,8 +35,8 @@ std::string Line(const Observation& obs) {
 }
 
 TEST(ObservationJsonl, RoundTrips) {
-  const std::string path = WriteFile("obs_ok.jsonl", Line(MakeObservation(0)) + "\n" +
-                                                         Line(MakeObservation(2)));
+  const std::string path =
+      WriteFile("obs_ok.jsonl", Line(MakeObservation(0)) + "\n" + Line(MakeObservation(2)));
   const auto read = ReadObservations(path);
   ASSERT_TRUE(read.ok()) << read.status().ToString();
   ASSERT_EQ(read->size(), 2u);  // The blank line is skipped.
@@ -63,8 +63,8 @@ class ObservationJsonlBadInput : public testing::TestWithParam<BadCase> {};
 
 TEST_P(ObservationJsonlBadInput, ReportsFileLineAndField) {
   const BadCase& c = GetParam();
-  const std::string path = WriteFile("obs_" + c.name + ".jsonl", Line(MakeObservation(0)) +
-                                                                    c.second_line + "\n");
+  const std::string path =
+      WriteFile("obs_" + c.name + ".jsonl", Line(MakeObservation(0)) + c.second_line + "\n");
   const auto read = ReadObservations(path);
   ASSERT_FALSE(read.ok());
   EXPECT_EQ(read.status().code(), StatusCode::kInvalidArgument);
@@ -83,26 +83,26 @@ std::string Edited(const std::string& from, const std::string& to) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ObservationJsonlBadInput,
-    testing::Values(
-        BadCase{"malformed", R"({"frame": 1, "timestamp_us": )", "not valid JSON"},
-        BadCase{"not_object", "[1, 2]", "expected a JSON object"},
-        BadCase{"missing_field", Edited("\"frame\":1,", ""), "field 'frame': missing"},
-        BadCase{"joint_count", Edited("[[100.25", "[[1,2,0.5],[100.25"),
-                "field 'keypoints_2d': expected 21 joints, got 22"},
-        BadCase{"nan", Edited("[[0.0,0.0,1.0]", "[[NaN,0.0,1.0]"),
-                "field 'joints_3d[0][0]': not a finite number (NaN)"},
-        BadCase{"inf", Edited("[[0.0,0.0,1.0]", "[[0.0,-Infinity,1.0]"),
-                "field 'joints_3d[0][1]': not a finite number"},
-        BadCase{"overflow", Edited("[[0.0,0.0,1.0]", "[[0.0,1e999,1.0]"),
-                "number overflow parsing '1e999'"},
-        BadCase{"conf", Edited("[100.25,200.5,0.5]", "[100.25,200.5,1.5]"),
-                "field 'keypoints_2d[0][2]': confidence 1.5"},
-        BadCase{"string", Edited("[100.25,200.5,0.5]", "[\"x\",200.5,0.5]"),
-                "field 'keypoints_2d[0][0]': expected a number"},
-        BadCase{"image_size", Edited("[1280,720]", "[1280]"), "field 'image_size'"},
-        BadCase{"timestamp", Edited("\"timestamp_us\":34333", "\"timestamp_us\":1000"),
-                "field 'timestamp_us': 1000 does not increase"},
-        BadCase{"frame", Edited("\"frame\":1", "\"frame\":0"), "field 'frame': 0 does not increase"}),
+    testing::Values(BadCase{"malformed", R"({"frame": 1, "timestamp_us": )", "not valid JSON"},
+                    BadCase{"not_object", "[1, 2]", "expected a JSON object"},
+                    BadCase{"missing_field", Edited("\"frame\":1,", ""), "field 'frame': missing"},
+                    BadCase{"joint_count", Edited("[[100.25", "[[1,2,0.5],[100.25"),
+                            "field 'keypoints_2d': expected 21 joints, got 22"},
+                    BadCase{"nan", Edited("[[0.0,0.0,1.0]", "[[NaN,0.0,1.0]"),
+                            "field 'joints_3d[0][0]': not a finite number (NaN)"},
+                    BadCase{"inf", Edited("[[0.0,0.0,1.0]", "[[0.0,-Infinity,1.0]"),
+                            "field 'joints_3d[0][1]': not a finite number"},
+                    BadCase{"overflow", Edited("[[0.0,0.0,1.0]", "[[0.0,1e999,1.0]"),
+                            "number overflow parsing '1e999'"},
+                    BadCase{"conf", Edited("[100.25,200.5,0.5]", "[100.25,200.5,1.5]"),
+                            "field 'keypoints_2d[0][2]': confidence 1.5"},
+                    BadCase{"string", Edited("[100.25,200.5,0.5]", "[\"x\",200.5,0.5]"),
+                            "field 'keypoints_2d[0][0]': expected a number"},
+                    BadCase{"image_size", Edited("[1280,720]", "[1280]"), "field 'image_size'"},
+                    BadCase{"timestamp", Edited("\"timestamp_us\":34333", "\"timestamp_us\":1000"),
+                            "field 'timestamp_us': 1000 does not increase"},
+                    BadCase{"frame", Edited("\"frame\":1", "\"frame\":0"),
+                            "field 'frame': 0 does not increase"}),
     [](const testing::TestParamInfo<BadCase>& info) { return info.param.name; });
 
 TEST(ObservationJsonl, MissingFileIsNotFound) {

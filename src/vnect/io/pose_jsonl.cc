@@ -93,7 +93,8 @@ StatusOr<SkeletonPose> PoseFromJson(const nlohmann::json& line, const Location& 
     }
   }
   if (line.contains("joint_rotations")) {
-    VNECT_ASSIGN_OR_RETURN(const auto wxyz, jsonl::GetJointArray<4>(line, "joint_rotations", where));
+    VNECT_ASSIGN_OR_RETURN(const auto wxyz,
+                           jsonl::GetJointArray<4>(line, "joint_rotations", where));
     for (int j = 0; j < kNumJoints; ++j) {
       const double norm = wxyz[j].norm();
       if (std::abs(norm - 1.0) > 1e-3) {

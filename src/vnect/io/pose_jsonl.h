@@ -1,12 +1,11 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "vnect/core/pose.h"
 #include "vnect/core/status.h"
@@ -56,6 +55,7 @@ class PoseReader {
 StatusOr<std::vector<SkeletonPose>> ReadPoses(const std::string& path);
 
 // Writes one line (with a trailing newline).
-void WritePoseLine(const SkeletonPose& pose, std::ostream& out, const PoseLineOptions& options = {});
+void WritePoseLine(const SkeletonPose& pose, std::ostream& out,
+                   const PoseLineOptions& options = {});
 
 }  // namespace vnect

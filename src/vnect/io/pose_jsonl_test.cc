@@ -1,10 +1,10 @@
 #include "vnect/io/pose_jsonl.h"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace vnect {
 namespace {
@@ -78,7 +78,8 @@ TEST(PoseJsonl, TruthLineWithOnlyGlobalJointsDerivesTheRest) {
   const nlohmann::json truth = PoseToJson(pose, {.rotations = false, .fit = false});
   EXPECT_FALSE(truth.contains("joint_rotations"));
   EXPECT_FALSE(truth.contains("fit"));
-  nlohmann::json minimal = {{"frame", 5}, {"timestamp_us", 9}, {"joints_3d_global", truth["joints_3d_global"]}};
+  nlohmann::json minimal = {
+      {"frame", 5}, {"timestamp_us", 9}, {"joints_3d_global", truth["joints_3d_global"]}};
   const auto got = PoseFromJson(minimal, {"t.jsonl", 1});
   ASSERT_TRUE(got.ok()) << got.status().ToString();
   EXPECT_EQ(got->state, TrackingState::kTracked);
