@@ -78,7 +78,7 @@ StatusOr<size_t> FlatTable::FollowOffset(int id, std::string_view what) const {
 
 StatusOr<FlatTable> FlatTable::Table(int id, std::string_view what) const {
   VNECT_ASSIGN_OR_RETURN(size_t target, FollowOffset(id, what));
-  if (target == 0) return NotFoundError(std::string(what) + " is absent");
+  if (target == 0) return DataLossError(std::string(what) + " is missing");
   return At(buffer_, target, what);
 }
 

@@ -59,7 +59,7 @@ class FlatTable {
 
   bool Has(int id) const;
 
-  // Sub-table field `id`; kNotFound if absent (callers treat absence as they need).
+  // Sub-table field `id`; kDataLoss if absent (check Has() first where it is optional).
   StatusOr<FlatTable> Table(int id, std::string_view what) const;
   // Vector of `elem_size`-byte scalars; an absent field is an empty vector.
   StatusOr<FlatVector> Vector(int id, size_t elem_size, std::string_view what) const;

@@ -566,6 +566,10 @@ Status Parser::LowerOptions(const FileOp& file_op, const std::string& what, Op* 
         return kPadOptions;
       case kDepthToSpace:
         return kDepthToSpaceOptions;
+      case kDequantize:
+        return kDequantizeOptions;
+      case kDensify:
+        return kDensifyOptions;
       default:
         return kNoOptions;
     }
@@ -653,6 +657,8 @@ Status Parser::Lower(const FileOp& file_op, size_t index) {
                          " outputs, expected 1");
   }
   const int out = file_op.outputs[0];
+  Op op;
+  VNECT_RETURN_IF_ERROR(LowerOptions(file_op, what, &op));
   auto input = [&](size_t i) -> StatusOr<int> {
     if (i >= file_op.inputs.size() || file_op.inputs[i] < 0) {
       return DataLossError(what + ": input " + std::to_string(i) + " is missing");
@@ -689,8 +695,6 @@ Status Parser::Lower(const FileOp& file_op, size_t index) {
     return OkStatus();
   }
 
-  Op op;
-  VNECT_RETURN_IF_ERROR(LowerOptions(file_op, what, &op));
   op.outputs = {out};
   switch (file_op.code) {
     case kConv2D:
