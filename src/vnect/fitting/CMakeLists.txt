@@ -1,6 +1,6 @@
 vnect_module(fitting
   SOURCES pose_model.cc cost_terms.cc retarget.cc root_solver.cc skeleton_fitter.cc
-          skeleton_tracker.cc
+          skeleton_tracker.cc raw_baseline.cc
   PUBLIC_DEPS vnect_core vnect_geometry vnect_skeleton vnect_filter Ceres::ceres Eigen3::Eigen)
 
 vnect_test(fitting_test

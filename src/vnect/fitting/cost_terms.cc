@@ -16,21 +16,15 @@ constexpr double kMinDepthMm = 1.0;
 bool IkCost::Evaluate(double const* const* parameters, double* residuals,
                       double** jacobians) const {
   const double* x = parameters[0];
-  const Joints3D& p = model_->Positions(x);
+  const Eigen::Vector3d& p = model_->Positions(x)[joint_];
   const Eigen::Map<const Eigen::Vector3d> root(x);
-  for (int j = 0; j < kNumJoints; ++j) {
-    const double s = std::sqrt(weight_ * target_->joints_3d_weight[j]);
-    Eigen::Map<Eigen::Vector3d>(residuals + 3 * j) = s * ((p[j] - root) - target_->joints_3d_mm[j]);
-  }
+  const double s = std::sqrt(weight_ * target_->joints_3d_weight[joint_]);
+  Eigen::Map<Eigen::Vector3d> r(residuals);
+  r = s * ((p - root) - target_->joints_3d_mm[joint_]);
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    const PoseJacobian& dp = model_->Jacobian(x);
-    RowJacobian jac(jacobians[0], 3 * kNumJoints, kNumPoseParams);
-    for (int j = 0; j < kNumJoints; ++j) {
-      const double s = std::sqrt(weight_ * target_->joints_3d_weight[j]);
-      jac.middleRows<3>(3 * j) = s * dp.middleRows<3>(3 * j);
-      // d(p_j − d)/dd = I − I.
-      jac.block<3, 3>(3 * j, 0).setZero();
-    }
+    RowJacobian jac(jacobians[0], 3, kNumPoseParams);
+    jac = s * model_->Jacobian(x).middleRows<3>(3 * joint_);
+    jac.leftCols<3>().setZero();  // d(p_j − d)/dd = I − I.
   }
   return true;
 }
@@ -38,20 +32,14 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals,
 bool ProjectionCost::Evaluate(double const* const* parameters, double* residuals,
                               double** jacobians) const {
   const double* x = parameters[0];
-  const Joints3D& p = model_->Positions(x);
-  for (int j = 0; j < kNumJoints; ++j) {
-    if (!(p[j].z() >= kMinDepthMm)) return false;
-    const double s = std::sqrt(weight_ * target_->keypoints_weight[j]);
-    Eigen::Map<Eigen::Vector2d>(residuals + 2 * j) =
-        s * (camera_->Project<double>(p[j]) - target_->keypoints_px[j]);
-  }
+  const Eigen::Vector3d& p = model_->Positions(x)[joint_];
+  if (!(p.z() >= kMinDepthMm)) return false;
+  const double s = std::sqrt(weight_ * target_->keypoints_weight[joint_]);
+  Eigen::Map<Eigen::Vector2d> r(residuals);
+  r = s * (camera_->Project<double>(p) - target_->keypoints_px[joint_]);
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    const PoseJacobian& dp = model_->Jacobian(x);
-    RowJacobian jac(jacobians[0], 2 * kNumJoints, kNumPoseParams);
-    for (int j = 0; j < kNumJoints; ++j) {
-      const double s = std::sqrt(weight_ * target_->keypoints_weight[j]);
-      jac.middleRows<2>(2 * j) = s * camera_->ProjectJacobian(p[j]) * dp.middleRows<3>(3 * j);
-    }
+    RowJacobian jac(jacobians[0], 2, kNumPoseParams);
+    jac = s * camera_->ProjectJacobian(p) * model_->Jacobian(x).middleRows<3>(3 * joint_);
   }
   return true;
 }

@@ -39,11 +39,12 @@ struct TemporalTarget {
 // the paper's weighted energy. Weights can be changed between solves (set_weight); the targets are
 // read through pointers at every evaluation, so one Problem is reused for every frame.
 
-// E_IK = Σ_j c_j ‖(P^G_j − d) − P^L_j‖² (mm²).
-class IkCost final : public ceres::SizedCostFunction<3 * kNumJoints, kNumPoseParams> {
+// One joint's share of E_IK = Σ_j c_j ‖(P^G_j − d) − P^L_j‖² (mm²). A residual block per joint, so
+// that a robust loss can act on each joint alone.
+class IkCost final : public ceres::SizedCostFunction<3, kNumPoseParams> {
  public:
-  IkCost(PoseModel* model, const FitTarget* target, double weight)
-      : model_(model), target_(target), weight_(weight) {}
+  IkCost(PoseModel* model, const FitTarget* target, int joint, double weight)
+      : model_(model), target_(target), joint_(joint), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   void set_weight(double weight) { weight_ = weight; }
@@ -51,16 +52,18 @@ class IkCost final : public ceres::SizedCostFunction<3 * kNumJoints, kNumPosePar
  private:
   PoseModel* model_;
   const FitTarget* target_;
+  int joint_;
   double weight_;
 };
 
-// E_proj = Σ_j c_j ‖Π(P^G_j) − K_j‖² (px²), Π the pinhole projection. Fails the evaluation (so
-// Ceres shrinks its step) if a joint would lie less than 1 mm in front of the camera.
-class ProjectionCost final : public ceres::SizedCostFunction<2 * kNumJoints, kNumPoseParams> {
+// One joint's share of E_proj = Σ_j c_j ‖Π(P^G_j) − K_j‖² (px²), Π the pinhole projection. Fails
+// the evaluation (so Ceres shrinks its step) if the joint would lie less than 1 mm in front of
+// the camera.
+class ProjectionCost final : public ceres::SizedCostFunction<2, kNumPoseParams> {
  public:
-  ProjectionCost(PoseModel* model, const PinholeCamera* camera, const FitTarget* target,
+  ProjectionCost(PoseModel* model, const PinholeCamera* camera, const FitTarget* target, int joint,
                  double weight)
-      : model_(model), camera_(camera), target_(target), weight_(weight) {}
+      : model_(model), camera_(camera), target_(target), joint_(joint), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   void set_weight(double weight) { weight_ = weight; }
@@ -69,6 +72,7 @@ class ProjectionCost final : public ceres::SizedCostFunction<2 * kNumJoints, kNu
   PoseModel* model_;
   const PinholeCamera* camera_;
   const FitTarget* target_;
+  int joint_;
   double weight_;
 };
 

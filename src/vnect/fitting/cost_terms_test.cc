@@ -54,7 +54,7 @@ class CostTermsTest : public ::testing::Test {
 };
 
 TEST_F(CostTermsTest, IkIsZeroAtTheTargetAndWeighted) {
-  IkCost ik(&model_, &target_, 2.0);
+  IkCost ik(&model_, &target_, kLeftWrist, 2.0);
   EXPECT_NEAR(Cost(ik, x_), 0.0, 1e-12);
   // Moving the root alone does not change a root-relative term.
   PoseParams shifted = x_;
@@ -71,7 +71,7 @@ TEST_F(CostTermsTest, IkIsZeroAtTheTargetAndWeighted) {
 }
 
 TEST_F(CostTermsTest, ProjectionIsZeroAtTheKeypointsAndSeesTheRoot) {
-  ProjectionCost proj(&model_, &camera_, &target_, 44.0);
+  ProjectionCost proj(&model_, &camera_, &target_, kHeadTop, 44.0);
   EXPECT_NEAR(Cost(proj, x_), 0.0, 1e-12);
   target_.keypoints_px[kHeadTop].y() += 3.0;
   EXPECT_NEAR(Cost(proj, x_), 0.5 * 44.0 * 9.0, 1e-6);

@@ -17,6 +17,9 @@ Status SkeletonFitterOptions::Validate() const {
   if (ik_weight + projection_weight <= 0.0) {
     return InvalidArgumentError("fitter needs ik_weight or projection_weight > 0");
   }
+  if (!(projection_robust_scale_px >= 0.0) || !(ik_robust_scale_mm >= 0.0)) {
+    return InvalidArgumentError("fitter robust scales must be >= 0");
+  }
   if (max_iterations <= 0) return InvalidArgumentError("fitter max_iterations must be > 0");
   if (!(function_tolerance > 0.0)) {
     return InvalidArgumentError("fitter function_tolerance must be > 0");
@@ -39,8 +42,9 @@ namespace {
 
 ceres::Problem::Options ProblemOptions() {
   ceres::Problem::Options options;
-  // The cost functions are members of the fitter.
+  // The cost and loss functions are members of the fitter.
   options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   options.enable_fast_removal = false;
   return options;
 }
@@ -58,15 +62,29 @@ SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& ca
     : options_(options),
       camera_(camera),
       model_(skeleton),
-      ik_cost_(&model_, &target_, options.ik_weight),
-      projection_cost_(&model_, &camera_, &target_, options.projection_weight),
       smoothness_cost_(&model_, &temporal_, options.smoothness_weight),
       depth_cost_(&model_, &temporal_, options.depth_weight),
       rotation_prior_cost_(options.rotation_prior_weight),
       problem_(ProblemOptions()) {
   x_.setZero();
+  // The Huber scale is in residual units, which carry sqrt(weight).
+  if (options.ik_robust_scale_mm > 0.0) {
+    ik_loss_ = std::make_unique<ceres::HuberLoss>(std::sqrt(options.ik_weight) *
+                                                   options.ik_robust_scale_mm);
+  }
+  if (options.projection_robust_scale_px > 0.0) {
+    projection_loss_ = std::make_unique<ceres::HuberLoss>(std::sqrt(options.projection_weight) *
+                                                           options.projection_robust_scale_px);
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    ik_costs_.push_back(std::make_unique<IkCost>(&model_, &target_, j, options.ik_weight));
+    projection_costs_.push_back(std::make_unique<ProjectionCost>(&model_, &camera_, &target_, j,
+                                                                 options.projection_weight));
+    problem_.AddResidualBlock(ik_costs_.back().get(), ik_loss_.get(), x_.data());
+    problem_.AddResidualBlock(projection_costs_.back().get(), projection_loss_.get(), x_.data());
+  }
   for (ceres::CostFunction* term : std::initializer_list<ceres::CostFunction*>{
-           &ik_cost_, &projection_cost_, &smoothness_cost_, &depth_cost_, &rotation_prior_cost_}) {
+           &smoothness_cost_, &depth_cost_, &rotation_prior_cost_}) {
     problem_.AddResidualBlock(term, nullptr, x_.data());
   }
   solver_options_.minimizer_type = ceres::TRUST_REGION;
@@ -98,6 +116,13 @@ double SkeletonFitter::TermCost(const ceres::CostFunction& term) {
   if (!term.Evaluate(parameters, residuals.data(), nullptr)) return 0.0;
   double sum = 0.0;
   for (double r : residuals) sum += r * r;
+  return sum;
+}
+
+template <typename Term>
+double SkeletonFitter::TermCost(const std::vector<std::unique_ptr<Term>>& terms) {
+  double sum = 0.0;
+  for (const auto& term : terms) sum += TermCost(*term);
   return sum;
 }
 
@@ -138,8 +163,8 @@ StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timesta
   result.rotations = model_.Rotations(x_.data());
   result.root_in_cam = x_.head<3>();
   result.joints_3d_global_mm = model_.Positions(x_.data());
-  summary.ik_cost = TermCost(ik_cost_);
-  summary.projection_cost = TermCost(projection_cost_);
+  summary.ik_cost = TermCost(ik_costs_);
+  summary.projection_cost = TermCost(projection_costs_);
   summary.smoothness_cost = TermCost(smoothness_cost_);
   summary.depth_cost = TermCost(depth_cost_);
   summary.rotation_prior_cost = TermCost(rotation_prior_cost_);

@@ -3,6 +3,9 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include <ceres/loss_function.h>
 
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -17,16 +20,33 @@
 
 namespace vnect::fitting {
 
+// The paper's weights (§4.2). Its units are not stated; see SkeletonFitterOptions for ours.
+inline constexpr double kPaperIkWeight = 1.0;
+inline constexpr double kPaperProjectionWeight = 44.0;
+inline constexpr double kPaperSmoothnessWeight = 0.07;
+inline constexpr double kPaperDepthWeight = 0.11;
+
 struct SkeletonFitterOptions {
-  // Weights of E_total = ω_IK E_IK + ω_proj E_proj + ω_smooth E_smooth + ω_depth E_depth (paper
-  // §4.2: 1, 44, 0.07, 0.11), with E_IK, E_smooth, E_depth in mm² and E_proj in px². >= 0.
-  double ik_weight = 1.0;
-  double projection_weight = 44.0;
-  double smoothness_weight = 0.07;
-  double depth_weight = 0.11;
+  // Weights of E_total = ω_IK E_IK + ω_proj E_proj + ω_smooth E_smooth + ω_depth E_depth, with
+  // E_IK, E_smooth, E_depth in mm² and E_proj in px². >= 0. ω_IK and ω_proj are the paper's (1, 44).
+  // The temporal weights are tuned on `vnect synth` data (docs/fitting.md): in mm and px the
+  // paper's 0.07 and 0.11 damp the root's depth, which the image constrains only weakly (through
+  // the person's apparent size), so strongly that the fit lags metres behind a person walking
+  // towards the camera; the 1-Euro filters do the smoothing instead. Set kPaper*Weight to get the
+  // paper's energy.
+  double ik_weight = kPaperIkWeight;
+  double projection_weight = kPaperProjectionWeight;
+  double smoothness_weight = 0.003;
+  double depth_weight = 0.0;
   // Weight of the rotation prior (cost_terms.h, not in the paper), mm² per rad². >= 0. Small enough
   // that a 0.1 rad turn costs less than a 1 mm position error of one joint.
   double rotation_prior_weight = 100.0;
+  // Robust losses (not in the paper, which uses plain L2): a Huber loss per joint on E_proj and
+  // E_IK with these scales, so that a gross outlier (a keypoint on the wrong limb) pulls with a
+  // bounded force instead of dragging the whole body and its depth along. Residuals well below the
+  // scale are unaffected. 0 = plain L2. px, mm; >= 0.
+  double projection_robust_scale_px = 10.0;
+  double ik_robust_scale_mm = 100.0;
   // Levenberg–Marquardt iterations per frame; > 0. Warm-started frames converge in a few.
   int max_iterations = 10;
   // Relative cost decrease below which a solve stops (Ceres' function_tolerance); > 0.
@@ -42,7 +62,8 @@ struct SkeletonFitterOptions {
 struct FitSummary {
   bool initialized = false;  // This frame started from the closed-form initialisation.
   int iterations = 0;        // Levenberg–Marquardt iterations.
-  // The weighted energy terms at the solution (ω · E, in the units of SkeletonFitterOptions).
+  // The weighted energy terms at the solution (ω · E, in the units of SkeletonFitterOptions; the
+  // plain L2 values, before any robust loss).
   double ik_cost = 0.0;
   double projection_cost = 0.0;
   double smoothness_cost = 0.0;
@@ -89,16 +110,19 @@ class SkeletonFitter {
  private:
   SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& camera,
                  const SkeletonFitterOptions& options);
-  // Weighted energy of one term at x_.
+  // Weighted energy of terms at x_.
   double TermCost(const ceres::CostFunction& term);
+  template <typename Term>
+  double TermCost(const std::vector<std::unique_ptr<Term>>& terms);
 
   SkeletonFitterOptions options_;
   PinholeCamera camera_;
   PoseModel model_;
   FitTarget target_;
   TemporalTarget temporal_;
-  IkCost ik_cost_;
-  ProjectionCost projection_cost_;
+  std::vector<std::unique_ptr<IkCost>> ik_costs_;                  // One per joint.
+  std::vector<std::unique_ptr<ProjectionCost>> projection_costs_;  // One per joint.
+  std::unique_ptr<ceres::LossFunction> ik_loss_, projection_loss_;  // Null: L2.
   SmoothnessCost smoothness_cost_;
   DepthCost depth_cost_;
   RotationPriorCost rotation_prior_cost_;

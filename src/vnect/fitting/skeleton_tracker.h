@@ -35,12 +35,13 @@ struct SkeletonTrackerOptions {
   // predictions such as VNect's, §3).
   bool calibration_keeps_observed_scale = true;
   // 1-Euro filters (§4.2): (f_cmin Hz, β) = (1.7, 0.3) on K_t, (0.8, 0.4) on P^L_t, (20, 0.4) on
-  // P^G_t. β depends on the signal's unit, which the paper does not state. We read the 3D values
-  // as per metre per second (the signals are filtered in mm, so β is divided by 1000): per mm/s,
-  // β = 0.4 would lift the cutoff above 100 Hz at any limb speed and switch the filter off. K_t is
-  // in pixels, β per px/s.
+  // P^G_t. β depends on the signal's unit, which the paper does not state. K_t is in pixels, β per
+  // px/s. The 3D signals are in mm; per mm/s, β = 0.4 lifts the cutoff above 100 Hz at any limb
+  // speed (no filtering), per m/s (β/1000 here) the P^L filter lags so much that the fit is worse
+  // than its input. P^G keeps 0.4 per m/s; P^L uses 2 per m/s, tuned on `vnect synth` data
+  // (docs/fitting.md).
   OneEuroOptions keypoints_filter{.min_cutoff_hz = 1.7, .beta = 0.3};
-  OneEuroOptions local_filter{.min_cutoff_hz = 0.8, .beta = 0.4e-3};
+  OneEuroOptions local_filter{.min_cutoff_hz = 0.8, .beta = 2e-3};
   OneEuroOptions global_filter{.min_cutoff_hz = 20.0, .beta = 0.4e-3};
   // A frame with fewer joints of confidence > 0 has no person: it outputs an untracked pose and
   // the next frame with a person re-initialises. >= 2.

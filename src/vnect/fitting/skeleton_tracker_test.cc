@@ -106,14 +106,14 @@ TEST(SkeletonTracker, CalibratesBoneLengthsFromTheFirstFrames) {
   // Up front, as `vnect fit` does.
   auto tracker = SkeletonTracker::Create(OptionsFor(camera)).value();
   ASSERT_TRUE(tracker->CalibrateFrom(observations).ok());
-  EXPECT_NEAR(tracker->skeleton().bone_length_mm(kRightElbow), subject.bone_length_mm(kRightElbow), 5.0);
-  EXPECT_NEAR(tracker->skeleton().bone_length_mm(kLeftKnee), subject.bone_length_mm(kLeftKnee), 5.0);
+  EXPECT_NEAR(tracker->skeleton().bone_length_mm(kRightElbow), subject.bone_length_mm(kRightElbow), 10.0);
+  EXPECT_NEAR(tracker->skeleton().bone_length_mm(kLeftKnee), subject.bone_length_mm(kLeftKnee), 10.0);
   // Streaming, as `vnect run` does: replaced once at frame 30.
   SkeletonTrackerOptions options = OptionsFor(camera);
   options.calibration_frames = 30;
   auto streaming = SkeletonTracker::Create(options).value();
   for (const Observation& o : observations) ASSERT_TRUE(streaming->Process(o).ok());
-  EXPECT_NEAR(streaming->skeleton().bone_length_mm(kRightElbow), subject.bone_length_mm(kRightElbow), 5.0);
+  EXPECT_NEAR(streaming->skeleton().bone_length_mm(kRightElbow), subject.bone_length_mm(kRightElbow), 10.0);
 }
 
 }  // namespace

@@ -21,28 +21,40 @@ TEST(SkeletonCalibrator, RecoversTheSubjectsProportionsFromNoisyFrames) {
 
   SkeletonCalibrator calibrator(Skeleton::Default().value());
   std::mt19937 rng(5);
-  std::normal_distribution<double> noise(0.0, 5.0);
+  // CNN-like noise: 25 mm across the view, 50 mm in depth. Averaged lengths would come out
+  // 5-20 mm too long.
+  std::normal_distribution<double> noise(0.0, 1.0);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::array<Eigen::Vector3d, kNumJoints> axis;
+  std::array<double, kNumJoints> phase;
+  for (int j = 0; j < kNumJoints; ++j) {
+    axis[j] = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    phase[j] = 3 * u(rng);
+  }
   std::array<bool, kNumJoints> present;
   present.fill(true);
-  for (int frame = 0; frame < 200; ++frame) {
+  for (int frame = 0; frame < 300; ++frame) {
+    // Smooth motion at 30 Hz: every joint swings by up to 0.5 rad at 0.5 Hz.
     JointRotations r = IdentityRotations();
     for (int j = 0; j < kNumJoints; ++j) {
-      r[j] = ExpSO3(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.6);
+      r[j] = ExpSO3(axis[j] * 0.5 * std::sin(M_PI * frame / 30.0 + phase[j]));
     }
     Joints3D p = ForwardKinematics(subject, r, Eigen::Vector3d::Zero());
-    for (auto& joint : p) joint += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    for (auto& joint : p) joint += Eigen::Vector3d(25 * noise(rng), 25 * noise(rng), 50 * noise(rng));
     calibrator.Add(p, present);
   }
   const Skeleton calibrated = calibrator.Build().value();
+  double sum_error = 0;
   for (int j = 0; j < kNumJoints; ++j) {
     if (j == kRootJoint) continue;
-    // Noise of 5 mm per coordinate lengthens one-child bones by about sigma^2 / length < 0.5 mm.
-    EXPECT_NEAR(calibrated.bone_length_mm(j), subject.bone_length_mm(j), 1.5) << kJointName[j];
+    EXPECT_NEAR(calibrated.bone_length_mm(j), subject.bone_length_mm(j), 10.0) << kJointName[j];
+    sum_error += calibrated.bone_length_mm(j) - subject.bone_length_mm(j);
   }
+  // No bias: the signed errors cancel (one-sided averaging gives > +5 mm per bone).
+  EXPECT_LT(std::abs(sum_error / (kNumJoints - 1)), 3.0);
   // Group shapes come out in the base's orientation, with the subject's geometry.
   EXPECT_NEAR((calibrated.rest_offset(kRightShoulder) - calibrated.rest_offset(kLeftShoulder)).norm(),
-              380.0, 2.0);
+              380.0, 10.0);
   EXPECT_LT(calibrated.rest_offset(kRightShoulder).x(), 0.0);
 }
 
@@ -55,7 +67,7 @@ TEST(SkeletonCalibrator, KeepsUnseenBonesAndFailsWithoutFrames) {
   present[kLeftWrist] = false;
   Joints3D p = ForwardKinematics(Skeleton::Default(2000.0).value(), IdentityRotations(),
                                  Eigen::Vector3d::Zero());
-  calibrator.Add(p, present);
+  for (int frame = 0; frame < 5; ++frame) calibrator.Add(p, present);
   const Skeleton calibrated = calibrator.Build().value();
   EXPECT_NEAR(calibrated.bone_length_mm(kLeftWrist), base.bone_length_mm(kLeftWrist), 1e-9);
   EXPECT_NEAR(calibrated.bone_length_mm(kLeftHand), base.bone_length_mm(kLeftHand), 1e-9);

@@ -1,0 +1,179 @@
+// `vnect fit`: the kinematic back end (paper §4.2) on a file of per-frame observations.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command_registry.h"
+#include "vnect/fitting/raw_baseline.h"
+#include "vnect/fitting/skeleton_tracker.h"
+#include "vnect/io/atomic_output_file.h"
+#include "vnect/io/bvh_writer.h"
+#include "vnect/io/observation_jsonl.h"
+#include "vnect/io/pose_jsonl.h"
+
+namespace vnect::app {
+namespace {
+
+int Fail(const Status& status) {
+  std::fprintf(stderr, "vnect fit: %s\n", status.ToString().c_str());
+  return 1;
+}
+
+StatusOr<Eigen::Vector2i> ParseImageSize(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w <= 0 || h <= 0) {
+    return InvalidArgumentError("--image-size must look like 1280x720, got '" + text + "'");
+  }
+  return Eigen::Vector2i(w, h);
+}
+
+// The BVH frame interval: the median timestamp step (robust to missing frames).
+double MedianFrameTimeS(const std::vector<Observation>& observations) {
+  std::vector<int64_t> steps;
+  for (size_t i = 1; i < observations.size(); ++i) {
+    steps.push_back(observations[i].timestamp_us - observations[i - 1].timestamp_us);
+  }
+  if (steps.empty()) return 1.0 / 30.0;
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2] * 1e-6;
+}
+
+int RunFit(int argc, char** argv) {
+  CLI::App app(
+      "Fit the kinematic skeleton to per-frame 2D/3D joint observations (paper §4.2: 1-Euro "
+      "filters, retargeting, Levenberg–Marquardt fit of joint angles and root) and write one "
+      "pose line per input frame.");
+  std::string observations_path, camera_path, image_size_text, out_path, bvh_path;
+  double fov_deg = PinholeCamera::kDefaultVerticalFovDeg;
+  double person_height_mm = Skeleton::kDefaultPersonHeightMm;
+  int calibration_frames = 100;
+  bool raw = false;
+  app.add_option("--observations", observations_path, "observation JSON Lines file")->required();
+  auto* camera_option =
+      app.add_option("--camera", camera_path, "OpenCV calibration YAML (camera_matrix, image size)");
+  auto* fov_option = app.add_option("--fov-deg", fov_deg, "vertical field of view when there is no "
+                                                          "calibration (degrees)");
+  auto* size_option = app.add_option("--image-size", image_size_text,
+                                     "image size WxH for --fov-deg (default: the observations')");
+  camera_option->excludes(fov_option)->excludes(size_option);
+  auto* height_option = app.add_option(
+      "--person-height-mm", person_height_mm,
+      "the person's height in mm; when given, the calibrated skeleton is scaled to it, otherwise "
+      "it keeps the observations' metric scale");
+  app.add_option("--calibration-frames", calibration_frames,
+                 "first frames whose 3D joints calibrate the bone lengths; 0 = default proportions")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--out", out_path, "output pose JSON Lines file")->required();
+  app.add_option("--bvh", bvh_path, "also write the skeleton animation as BVH (centimetres)");
+  app.add_flag("--raw", raw,
+               "write the raw per-frame baseline instead: observed 3D joints at the least-squares "
+               "root, no filtering or fitting");
+  CLI11_PARSE(app, argc, argv);
+  if (raw && !bvh_path.empty()) {
+    return Fail(InvalidArgumentError("--bvh needs a fitted skeleton; it cannot be used with --raw"));
+  }
+
+  // Everything is read and checked before any output is created.
+  StatusOr<std::vector<Observation>> observations = ReadObservations(observations_path);
+  if (!observations.ok()) return Fail(observations.status());
+  if (observations->empty()) {
+    return Fail(InvalidArgumentError(observations_path + ": no observations"));
+  }
+
+  std::optional<PinholeCamera> camera;
+  if (!camera_path.empty()) {
+    auto from_file = PinholeCamera::FromOpenCvYaml(camera_path);
+    if (!from_file.ok()) return Fail(from_file.status());
+    camera = *from_file;
+  } else {
+    Eigen::Vector2i size = observations->front().image_size;
+    if (!image_size_text.empty()) {
+      auto parsed = ParseImageSize(image_size_text);
+      if (!parsed.ok()) return Fail(parsed.status());
+      size = *parsed;
+    }
+    auto from_fov = PinholeCamera::FromVerticalFov(fov_deg, size.x(), size.y());
+    if (!from_fov.ok()) return Fail(from_fov.status().WithContext("--fov-deg/--image-size"));
+    camera = *from_fov;
+  }
+  for (size_t i = 0; i < observations->size(); ++i) {
+    const Observation& o = (*observations)[i];
+    if (o.image_size.x() != camera->width() || o.image_size.y() != camera->height()) {
+      return Fail(InvalidArgumentError(
+          observations_path + ": observation " + std::to_string(i + 1) + " (frame " +
+          std::to_string(o.frame) + "): field 'image_size' is " + std::to_string(o.image_size.x()) +
+          "x" + std::to_string(o.image_size.y()) + " but the camera's is " +
+          std::to_string(camera->width()) + "x" + std::to_string(camera->height())));
+    }
+  }
+
+  std::vector<SkeletonPose> poses;
+  poses.reserve(observations->size());
+  std::optional<Skeleton> skeleton;
+  if (raw) {
+    for (const Observation& o : *observations) poses.push_back(fitting::RawPoseFromObservation(*camera, o));
+  } else {
+    SkeletonTrackerOptions options;
+    options.camera = camera;
+    options.person_height_mm = person_height_mm;
+    options.calibration_keeps_observed_scale = height_option->count() == 0;
+    auto tracker = SkeletonTracker::Create(options);
+    if (!tracker.ok()) return Fail(tracker.status());
+    if (calibration_frames > 0) {
+      const size_t n = std::min<size_t>(calibration_frames, observations->size());
+      Status status = (*tracker)->CalibrateFrom(std::span(observations->data(), n));
+      if (!status.ok()) return Fail(status.WithContext(observations_path));
+    }
+    for (size_t i = 0; i < observations->size(); ++i) {
+      auto pose = (*tracker)->Process((*observations)[i]);
+      if (!pose.ok()) {
+        return Fail(pose.status().WithContext(observations_path + ": observation " +
+                                              std::to_string(i + 1)));
+      }
+      poses.push_back(*std::move(pose));
+    }
+    skeleton = (*tracker)->skeleton();
+  }
+
+  auto out = AtomicOutputFile::Open(out_path);
+  if (!out.ok()) return Fail(out.status());
+  PoseLineOptions line_options;
+  line_options.rotations = !raw;
+  line_options.fit = !raw;
+  for (const SkeletonPose& pose : poses) WritePoseLine(pose, out->stream(), line_options);
+
+  std::optional<AtomicOutputFile> bvh;
+  if (!bvh_path.empty()) {
+    auto opened = AtomicOutputFile::Open(bvh_path);
+    if (!opened.ok()) return Fail(opened.status());
+    bvh.emplace(*std::move(opened));
+    BvhWriterOptions bvh_options;
+    bvh_options.frame_time_s = MedianFrameTimeS(*observations);
+    Status status = WriteBvh(*skeleton, poses, bvh_options, bvh->stream());
+    if (!status.ok()) return Fail(status.WithContext(bvh_path));
+  }
+  // Both files appear only when both are complete.
+  Status status = out->Commit();
+  if (!status.ok()) return Fail(status);
+  if (bvh.has_value()) {
+    status = bvh->Commit();
+    if (!status.ok()) return Fail(status);
+  }
+  int tracked = 0;
+  for (const SkeletonPose& pose : poses) tracked += pose.state != TrackingState::kUntracked;
+  std::fprintf(stderr, "vnect fit: %zu frames (%d with a person) -> %s%s%s\n", poses.size(), tracked,
+               out_path.c_str(), bvh_path.empty() ? "" : ", ", bvh_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+VNECT_REGISTER_COMMAND("fit", "fit the kinematic skeleton to 2D/3D joint observations (JSONL)",
+                       RunFit);
+
+}  // namespace vnect::app
