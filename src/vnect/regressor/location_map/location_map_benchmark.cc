@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <glog/logging.h>
 #include <opencv2/core.hpp>
+#include <opencv2/dnn.hpp>
 
 #include "vnect/regressor/location_map/location_map_network.h"
 #include "vnect/regressor/location_map/location_map_regressor.h"
@@ -32,6 +33,11 @@ void BM_VnectShapeNetwork(benchmark::State& state) {
   }
   state.counters["map_px"] = maps.width();
   state.counters["cv_threads"] = cv::getNumThreads();
+  // OpenCV counts 2 FLOPs per multiply-add.
+  const ModelDescription d = Description(input_px);
+  cv::dnn::Net net_for_count = cv::dnn::readNetFromCaffe(d.network_path, d.weights_path);
+  state.counters["GFLOP"] =
+      double(net_for_count.getFLOPS(std::vector<int>{1, 3, input_px, input_px})) * 1e-9;
 }
 BENCHMARK(BM_VnectShapeNetwork)->Arg(368)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
