@@ -1,0 +1,156 @@
+// `vnect run`: the real-time pipeline from a camera, video, image sequence or stream to a
+// stable 3D skeleton, written as pose lines, BVH and an overlay video, or shown live.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "command_registry.h"
+#include "vnect/pipeline/run_job.h"
+
+namespace vnect::app {
+namespace {
+
+std::atomic<RunJob*> g_running_job{nullptr};
+
+void OnInterrupt(int) {
+  if (RunJob* job = g_running_job.load()) job->RequestStop();
+}
+
+// One line on stderr, redrawn at most every 100 ms: a bar for files, a counter for live sources.
+class ProgressLine {
+ public:
+  ProgressLine(bool enabled, int64_t expected_frames)
+      : enabled_(enabled), expected_(expected_frames), start_(std::chrono::steady_clock::now()) {}
+
+  void Update(int64_t frames, int64_t tracked, int64_t dropped) {
+    if (!enabled_) return;
+    auto now = std::chrono::steady_clock::now();
+    if (frames != expected_ && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    double seconds = std::chrono::duration<double>(now - start_).count();
+    double fps = seconds > 0 ? frames / seconds : 0.0;
+    if (expected_ > 0) {
+      constexpr int kWidth = 30;
+      int filled = static_cast<int>(kWidth * std::min<int64_t>(frames, expected_) / expected_);
+      std::string bar(filled, '#');
+      bar.resize(kWidth, '.');
+      std::fprintf(stderr, "\r[%s] %lld/%lld frames, %lld tracked, %.1f frames/s ", bar.c_str(),
+                   static_cast<long long>(frames), static_cast<long long>(expected_),
+                   static_cast<long long>(tracked), fps);
+    } else {
+      std::fprintf(stderr, "\r%lld frames, %lld tracked, %lld dropped, %.1f frames/s (Ctrl-C stops) ",
+                   static_cast<long long>(frames), static_cast<long long>(tracked),
+                   static_cast<long long>(dropped), fps);
+    }
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+  void End() {
+    if (drawn_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  int64_t expected_;
+  std::chrono::steady_clock::time_point start_, last_;
+  bool drawn_ = false;
+};
+
+int RunRun(int argc, char** argv) {
+  CLI::App app{"Track a person's 3D skeleton in a video, camera, image sequence or stream."};
+  RunJobOptions options;
+  app.add_option("--input", options.input,
+                 "VIDEO file, CAMERA index (0 = /dev/video0), image FOLDER, GLOB ('dir/*.png', "
+                 "quoted) or URL (rtsp://, http://)")
+      ->required();
+  app.add_option("--model", options.model,
+                 "pose network: lite | full | heavy (BlazePose GHUM) or vnect:DESC.json")
+      ->capture_default_str();
+  app.add_option("--model-dir", options.regressor.model_dir,
+                 "folder with the BlazePose .tflite models (default: $VNECT_MODEL_DIR or the "
+                 "source tree's models/)");
+  app.add_option("--threads", options.regressor.num_threads, "inference threads")
+      ->capture_default_str();
+  auto* camera = app.add_option("--camera", options.camera_path,
+                                "OpenCV calibration YAML/XML (camera_matrix, image size)");
+  app.add_option("--fov-deg", options.vertical_fov_deg,
+                 "vertical field of view when there is no --camera (paper §4.2: 54)")
+      ->capture_default_str()
+      ->excludes(camera);
+  app.add_option("--person-height-mm", options.person_height_mm, "the person's height, mm")
+      ->capture_default_str();
+  app.add_option("--calibration-frames", options.calibration_frames,
+                 "average the skeleton's bone lengths over the first N tracked frames (0 = "
+                 "default proportions)")
+      ->capture_default_str();
+  app.add_option("--json", options.outputs.json_path, "write pose lines (JSON Lines) here");
+  app.add_option("--bvh", options.bvh_path, "write the skeleton's motion as BVH here");
+  app.add_option("--overlay", options.outputs.overlay_path,
+                 "write a video with the 2D skeleton and a 3D view here (.mp4, .avi, .mkv)");
+  app.add_flag("--display", options.outputs.display, "show the overlay live in a window");
+  app.add_option("--start", options.source.start_frame, "skip this many frames first")
+      ->capture_default_str();
+  app.add_option("--max-frames", options.source.max_frames, "stop after this many frames (-1: all)")
+      ->capture_default_str();
+  app.add_option("--fps", options.source.fallback_fps,
+                 "frame rate of image sequences (and of videos that state none)")
+      ->capture_default_str();
+  bool quiet = false;
+  app.add_flag("--quiet", quiet, "no progress line and no summary");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  auto job = RunJob::Create(options);
+  if (!job.ok()) {
+    std::fprintf(stderr, "vnect run: %s\n", job.status().ToString().c_str());
+    return 1;
+  }
+  if (!options.HasOutput()) {
+    std::fprintf(stderr,
+                 "vnect run: note: no --json, --bvh, --overlay or --display: only the summary "
+                 "is printed\n");
+  }
+  ProgressLine progress(!quiet && ::isatty(STDERR_FILENO), (*job)->source().expected_frames());
+  g_running_job.store(job->get());
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  PipelineSummary summary;
+  Status status = (*job)->Run(
+      [&](const FrameResult&, const PipelineSummary& so_far) {
+        progress.Update(so_far.frames, so_far.tracked_frames, so_far.dropped_frames);
+      },
+      &summary);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  g_running_job.store(nullptr);
+  progress.End();
+  if (!status.ok()) {
+    std::fprintf(stderr, "vnect run: %s\n(after %lld frames; no output file was written)\n",
+                 status.ToString().c_str(), static_cast<long long>(summary.frames));
+    return 1;
+  }
+  if (!quiet) {
+    std::fprintf(stderr, "%s: %s\n%s", (*job)->source().description().c_str(),
+                 (*job)->regressor_name().c_str(), summary.Report().c_str());
+    for (const std::string& path : (*job)->written_files()) {
+      std::fprintf(stderr, "wrote %s\n", path.c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+VNECT_REGISTER_COMMAND("run", "track a 3D skeleton in a video, camera, images or stream", RunRun);
+
+}  // namespace vnect::app

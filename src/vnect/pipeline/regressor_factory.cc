@@ -1,0 +1,60 @@
+#include "vnect/pipeline/regressor_factory.h"
+
+#include <cstdlib>
+
+#include "vnect/regressor/blazepose/blazepose_regressor.h"
+
+namespace vnect {
+namespace {
+
+constexpr char kLocationMapPrefix[] = "vnect:";
+
+}  // namespace
+
+StatusOr<RegressorSpec> ParseRegressorSpec(const std::string& spec) {
+  RegressorSpec parsed;
+  if (spec.rfind(kLocationMapPrefix, 0) == 0) {
+    parsed.kind = RegressorSpec::Kind::kLocationMap;
+    parsed.description_path = spec.substr(sizeof(kLocationMapPrefix) - 1);
+    if (parsed.description_path.empty()) {
+      return InvalidArgumentError("--model vnect: needs a model description, e.g. vnect:model.json");
+    }
+    return parsed;
+  }
+  if (!blazepose::LandmarkModelFromName(spec)) {
+    return InvalidArgumentError("--model '" + spec +
+                                "' is not a model: use lite, full or heavy (BlazePose GHUM), or "
+                                "vnect:DESC.json (a location-map network)");
+  }
+  parsed.blazepose_model = spec;
+  return parsed;
+}
+
+Status RegressorFactoryOptions::Validate() const {
+  if (num_threads < 1 || num_threads > 64) return InvalidArgumentError("--threads must be in [1, 64]");
+  return OkStatus();
+}
+
+std::string DefaultModelDir() {
+  const char* env = std::getenv("VNECT_MODEL_DIR");
+  if (env != nullptr && *env != '\0') return env;
+  return VNECT_DEFAULT_MODEL_DIR;
+}
+
+StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& spec,
+                                                             const RegressorFactoryOptions& options) {
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  VNECT_ASSIGN_OR_RETURN(RegressorSpec parsed, ParseRegressorSpec(spec));
+  if (parsed.kind == RegressorSpec::Kind::kLocationMap) {
+    return UnimplementedError("--model " + spec +
+                              ": location-map networks are not part of this build yet");
+  }
+  blazepose::BlazePoseOptions blazepose_options;
+  blazepose_options.model = *blazepose::LandmarkModelFromName(parsed.blazepose_model);
+  blazepose_options.model_dir = options.model_dir.empty() ? DefaultModelDir() : options.model_dir;
+  blazepose_options.num_threads = options.num_threads;
+  VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(blazepose_options));
+  return std::unique_ptr<PoseRegressor>(std::move(regressor));
+}
+
+}  // namespace vnect

@@ -1,0 +1,127 @@
+// Runs the built `vnect` binary as a user would: bad inputs fail before any work with a message
+// naming the problem; a good run writes every output.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
+
+namespace vnect {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kVnect = std::string(VNECT_BINARY_DIR) + "/apps/vnect/vnect";
+const std::string kVideo = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together.
+};
+
+CommandResult RunVnect(const std::string& args) {
+  std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kVnect + " run " + args + " 2>&1";
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+fs::path TempDir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("vnect_run_command_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A bad run: non-zero exit, the expected words in the message, and no frame processed.
+void ExpectFailsBeforeWork(const CommandResult& result, const std::string& words) {
+  EXPECT_NE(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find(words), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find("frames/s"), std::string::npos) << "no work done:\n" << result.output;
+}
+
+TEST(VnectRun, MissingInputFile) {
+  ExpectFailsBeforeWork(RunVnect("--input /no/such/clip.mp4"), "does not exist");
+}
+
+TEST(VnectRun, FileThatIsNotAVideo) {
+  fs::path dir = TempDir("notvideo");
+  std::ofstream(dir / "clip.mp4") << "hello\n";
+  ExpectFailsBeforeWork(RunVnect("--input " + (dir / "clip.mp4").string()), "not a video");
+}
+
+TEST(VnectRun, CameraThatIsNotThere) {
+  ExpectFailsBeforeWork(RunVnect("--input 97"), "camera 97 not found");
+}
+
+TEST(VnectRun, VideoWithNoFrames) {
+  fs::path dir = TempDir("empty");
+  std::string path = (dir / "empty.avi").string();
+  { cv::VideoWriter writer(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25, cv::Size(64, 48)); }
+  CommandResult result = RunVnect("--input " + path);
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_TRUE(result.output.find("no frames") != std::string::npos ||
+              result.output.find("not a video") != std::string::npos)
+      << result.output;
+}
+
+TEST(VnectRun, UnwritableOutputs) {
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --json /no/such/dir/poses.jsonl"),
+                        "/no/such/dir");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --bvh /no/such/dir/out.bvh"),
+                        "/no/such/dir");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --overlay /no/such/dir/out.mp4"),
+                        "/no/such/dir");
+  fs::path dir = TempDir("unwritable");
+  // A folder where a file should go.
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --json " + dir.string()), "is a folder");
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(VnectRun, DisplayWithoutAGraphicalSession) {
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --display"), "DISPLAY");
+}
+
+TEST(VnectRun, BadOptions) {
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --model medium"), "lite, full or heavy");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --max-frames 0"), "--max-frames");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --person-height-mm -5"), "height");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --camera /no/such/cam.yml"),
+                        "/no/such/cam.yml");
+}
+
+TEST(VnectRun, WritesEveryOutputForAShortRun) {
+  fs::path dir = TempDir("good");
+  CommandResult result =
+      RunVnect("--input " + kVideo + " --max-frames 12 --json " + (dir / "p.jsonl").string() +
+               " --bvh " + (dir / "m.bvh").string() + " --overlay " + (dir / "o.mp4").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("frames 12, tracked 12"), std::string::npos) << result.output;
+  std::ifstream json(dir / "p.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(json, line);) ++lines;
+  EXPECT_EQ(lines, 12);
+  std::ifstream bvh(dir / "m.bvh");
+  std::string bvh_text((std::istreambuf_iterator<char>(bvh)), std::istreambuf_iterator<char>());
+  EXPECT_NE(bvh_text.find("Frames: 12"), std::string::npos);
+  cv::VideoCapture overlay((dir / "o.mp4").string());
+  ASSERT_TRUE(overlay.isOpened());
+  EXPECT_EQ(overlay.get(cv::CAP_PROP_FRAME_WIDTH), 960);
+  // Nothing but the three outputs is left (no temporaries).
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3);
+}
+
+}  // namespace
+}  // namespace vnect
