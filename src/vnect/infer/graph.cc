@@ -354,12 +354,18 @@ Status ValidateGraph(const Graph& graph) {
     for (int t : op.outputs)
       if (in_range(t)) used[t] = true;
   }
+  size_t total_elements = 0;
   for (int t = 0; t < num_tensors; ++t) {
     if (!used[t]) continue;
     const Tensor& tensor = graph.tensors[t];
     const std::string where = "tensor " + std::to_string(t) + " ('" + tensor.name + "')";
     StatusOr<size_t> elements = CheckedNumElements(tensor.shape);
     if (!elements.ok()) return elements.status().WithContext(where);
+    total_elements += *elements;
+    if (total_elements > kMaxGraphElements) {
+      return DataLossError("the tensors up to " + where + " hold more than " +
+                           std::to_string(kMaxGraphElements) + " floats together");
+    }
     if (tensor.is_constant && tensor.data.size() != *elements) {
       return DataLossError(where + " holds " + std::to_string(tensor.data.size()) +
                            " values for shape " + ShapeString(tensor.shape));

@@ -68,10 +68,15 @@ struct Graph {
   std::vector<int> outputs;
 };
 
-// Checks every op's arity, input shapes, constant weights and parameters, and that its declared
-// output shape is the one its inputs imply; checks the execution order. kDataLoss naming the op
-// and tensor on failure. Both backends rely on a graph that passed this.
+// Checks that the used tensors' shapes are sane and together within kMaxGraphElements, every op's
+// arity, input shapes, constant weights and parameters, and that its declared output shape is the
+// one its inputs imply; checks the execution order. kDataLoss naming the op and tensor on failure.
+// Both backends rely on a graph that passed this.
 Status ValidateGraph(const Graph& graph);
+
+// Upper bound on the floats all tensors of a graph hold together (weights and activations, 1 GiB):
+// more is a hostile file, not a model, and is refused before it is allocated.
+inline constexpr size_t kMaxGraphElements = size_t{1} << 28;
 
 // Element count of `shape`, or kDataLoss when a dimension is below 1, the rank above 6 or the
 // count implausibly large (over 2^26): the guard before allocating anything a file describes.

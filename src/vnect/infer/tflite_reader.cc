@@ -415,6 +415,9 @@ class Parser {
   StatusOr<std::vector<int>> ReadIndices(const FlatTable& table, int id, const std::string& what,
                                          bool allow_absent) const;
   Status Lower(const FileOp& file_op, size_t index);
+  // Adds up what DEQUANTIZE and DENSIFY will decode, before anything is decoded: a CSR tensor of a
+  // few bytes can claim a huge dense shape. Weights stored dense are bounded by the file size.
+  Status CheckDecodedSize() const;
   Status LowerOptions(const FileOp& file_op, const std::string& what, Op* op);
 
   std::span<const uint8_t> bytes_;
@@ -423,6 +426,23 @@ class Parser {
   std::vector<FileOp> ops_;
   TfliteModel model_;
 };
+
+Status Parser::CheckDecodedSize() const {
+  size_t total = 0;
+  for (size_t i = 0; i < ops_.size(); ++i) {
+    const FileOp& op = ops_[i];
+    if ((op.code != kDequantize && op.code != kDensify) || op.outputs.size() != 1) continue;
+    const std::string what = "operator " + std::to_string(i) + " (" + BuiltinName(op.code) + ")";
+    StatusOr<size_t> elements = CheckedNumElements(tensors_[op.outputs[0]].shape);
+    if (!elements.ok()) return elements.status().WithContext(what + " output");
+    total += *elements;
+    if (total > kMaxGraphElements) {
+      return DataLossError(what + ": the weights decode to more than " +
+                           std::to_string(kMaxGraphElements) + " floats");
+    }
+  }
+  return OkStatus();
+}
 
 Status Parser::ReadBuffers(const FlatTable& model) {
   VNECT_ASSIGN_OR_RETURN(size_t count, model.TableVectorSize(model_field::kBuffers, "buffers"));
@@ -827,6 +847,7 @@ StatusOr<TfliteModel> Parser::Parse() {
     }
   }
   VNECT_RETURN_IF_ERROR(ReadOps(model, subgraph));
+  VNECT_RETURN_IF_ERROR(CheckDecodedSize());
   for (size_t i = 0; i < ops_.size(); ++i) VNECT_RETURN_IF_ERROR(Lower(ops_[i], i));
   VNECT_RETURN_IF_ERROR(ValidateGraph(model_.graph));
   std::vector<bool> counted(model_.graph.tensors.size(), false);

@@ -283,6 +283,24 @@ TEST(ParseTfliteModel, ImplausibleShapes) {
   ExpectRejected(m, StatusCode::kDataLoss, "implausibly large");
 }
 
+TEST(ParseTfliteModel, SparseWeightsThatDecodeToGigabytesAreRefused) {
+  // CSR tensors of 2^26 elements each with no stored values: 256 KiB in the file, 256 MiB of
+  // floats once dense. Five of them pass the per-tensor cap but not the whole-graph one, and are
+  // refused before any is decoded.
+  TestModel m = EveryOpModel();
+  for (int i = 0; i < 5; ++i) {
+    testing::TestTensor huge{"huge" + std::to_string(i), {64, 1024, 1024}};
+    huge.sparse = true;
+    huge.traversal_order = {0, 1, 2};
+    huge.dense_sizes = {64, 1024, 1024};
+    huge.segments.assign(64 * 1024 + 1, 0);
+    const int in = m.AddTensor(huge);
+    const int out = m.AddTensor({"dense" + std::to_string(i), {64, 1024, 1024}});
+    m.ops.insert(m.ops.begin(), {124, {in}, {out}, 0, {}});
+  }
+  ExpectRejected(m, StatusCode::kDataLoss, "(DENSIFY): the weights decode to more");
+}
+
 TEST(ParseTfliteModel, OutputShapeContradictingTheOp) {
   TestModel m = EveryOpModel();
   m.tensors[TensorNamed(m, "pooled")].shape = {1, 3, 3, 4};
