@@ -2,6 +2,7 @@
 vnect_module(blazepose
   SOURCES rect.cc ssd_anchors.cc pose_detection.cc image_to_tensor.cc region_of_interest.cc
           landmark_decoding.cc aux_landmark_smoother.cc joint_mapping.cc blazepose_regressor.cc
+          blazepose_drawing.cc
   PUBLIC_DEPS vnect_regressor vnect_infer opencv_core opencv_imgproc)
 
 # Pre- and post-processing against hand-computed values and MediaPipe's recorded regions.
@@ -15,3 +16,15 @@ vnect_test(blazepose_test
 vnect_test(blazepose_reference_test
   SOURCES blazepose_regressor_test.cc mediapipe_reference.cc
   DEPS vnect_blazepose nlohmann_json::nlohmann_json opencv_imgcodecs opencv_videoio)
+
+vnect_benchmark(blazepose_benchmark
+  SOURCES blazepose_benchmark.cc
+  DEPS vnect_blazepose opencv_videoio)
+
+# `vnect detect` as a user runs it (JSON, nobody found, bad input).
+vnect_test(detect_command_test
+  SOURCES detect_command_test.cc mediapipe_reference.cc
+  DEPS vnect_blazepose nlohmann_json::nlohmann_json opencv_imgcodecs)
+if(TARGET detect_command_test)
+  add_dependencies(detect_command_test vnect)
+endif()

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "vnect/regressor/blazepose/mediapipe_reference.h"
 
@@ -31,7 +32,7 @@ std::unique_ptr<BlazePoseRegressor> MakeRegressor(LandmarkModel model, bool trac
   options.model = model;
   options.model_dir = VNECT_MODEL_DIR;
   options.tracking = tracking;
-  options.num_threads = 2;
+  options.num_threads = 1;  // CI has two cores shared by every test.
   auto regressor = BlazePoseRegressor::Create(options);
   EXPECT_TRUE(regressor.ok()) << regressor.status().ToString();
   return regressor.ok() ? std::move(regressor).value() : nullptr;
@@ -183,6 +184,42 @@ TEST_P(BlazePoseReference, VideoTrackingMatchesMediaPipe) {
   std::sort(medians.begin(), medians.end());
   std::printf("video %-5s: per-frame median error: median %.4f px, worst %.4f px; worst landmark "
               "%.4f px\n", kModelNames[complexity], medians[21], medians.back(), worst);
+}
+
+// The brief's own path, frames decoded by OpenCV, does not reproduce the reference's pixels:
+// OpenCV 4.6's VideoCapture converts YUV to BGR with BT.601 coefficients although the stream is
+// tagged BT.709 (which the ffmpeg tool honours). Measured here: the frames differ by 0.15 grey
+// levels on average, 9 at most, on 5 % of the values; the landmarks then differ from
+// MediaPipe's by 0.41 px (median of the per-frame medians, lite; worst frame 0.96 px). This test
+// pins that explanation: same tracking, same person, small colour difference.
+TEST(BlazePoseReference, VideoFramesFromOpenCvDifferOnlyByTheColourMatrix) {
+  auto regressor = MakeRegressor(LandmarkModel::kLite, /*tracking=*/true);
+  ASSERT_NE(regressor, nullptr);
+  cv::VideoCapture capture(kVideo);
+  ASSERT_TRUE(capture.isOpened());
+  FfmpegFrames exact(kVideo, 960, 540);
+  cv::Mat frame, exact_frame;
+  std::vector<double> medians;
+  for (int index = 0; index <= 205 && capture.read(frame) && exact.Read(&exact_frame); ++index) {
+    if (index % 5 != 0) continue;
+    const ReferenceFrame ref = VideoReference(0, index);
+    cv::Mat diff;
+    cv::absdiff(frame, exact_frame, diff);
+    double max_diff = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &max_diff);
+    EXPECT_LT(cv::mean(diff)[0], 0.5) << index;
+    EXPECT_LE(max_diff, 16) << index;
+    auto result = regressor->ProcessFrame(frame, ref.timestamp_ms * 1000);
+    ASSERT_TRUE(result.ok()) << result.status().ToString();
+    ASSERT_EQ(result->detected, ref.detected) << index;
+    EXPECT_EQ(result->from_detector, index == 0) << index;
+    medians.push_back(LandmarkErrors(result->landmarks, ref.landmarks).median);
+  }
+  ASSERT_EQ(medians.size(), 42u);
+  std::sort(medians.begin(), medians.end());
+  std::printf("OpenCV-decoded video, lite: per-frame median error: median %.3f px, worst %.3f px\n",
+              medians[21], medians.back());
+  EXPECT_LT(medians[21], 2.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BlazePoseReference, ::testing::Values(0, 1, 2),

@@ -1,0 +1,133 @@
+// `vnect detect --image IMG [--model lite|full|heavy] [--json out.json] [--draw out.png]`: runs
+// the BlazePose GHUM regressor on one photo (detector every time, as MediaPipe's static mode) and
+// writes the 21 joints and the 33 landmarks (docs/blazepose.md has the JSON format).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "command_registry.h"
+#include "vnect/pipeline/regressor_factory.h"
+#include "vnect/regressor/blazepose/blazepose_drawing.h"
+#include "vnect/regressor/blazepose/blazepose_regressor.h"
+#include "vnect/regressor/blazepose/joint_mapping.h"
+
+namespace vnect::app {
+namespace {
+
+StatusOr<cv::Mat> ReadImage(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    return NotFoundError("image '" + path + "' does not exist or is not a file");
+  }
+  if (std::filesystem::file_size(path, error) == 0) {
+    return InvalidArgumentError("image '" + path + "' is an empty file");
+  }
+  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+  if (image.empty()) {
+    return InvalidArgumentError("'" + path + "' is not an image OpenCV can decode (JPEG, PNG, ...)");
+  }
+  return image;
+}
+
+nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult& result,
+                          const PoseEstimate& estimate) {
+  nlohmann::json j;
+  j["image_size"] = {image.cols, image.rows};
+  j["detected"] = result.detected;
+  nlohmann::json keypoints = nlohmann::json::array(), joints = nlohmann::json::array();
+  nlohmann::json landmarks = nlohmann::json::array(), world = nlohmann::json::array();
+  if (result.detected) {
+    for (int i = 0; i < kNumJoints; ++i) {
+      const Keypoint2D& k = estimate.keypoints_2d[i];
+      keypoints.push_back({k.px.x(), k.px.y(), k.confidence});
+      const Eigen::Vector3d& p = estimate.joints_3d_mm[i];
+      joints.push_back({p.x(), p.y(), p.z()});
+    }
+    for (const blazepose::Landmark& l : result.landmarks) {
+      landmarks.push_back({l.x, l.y, l.z, l.visibility, l.presence});
+    }
+    for (const blazepose::Landmark& l : result.world_landmarks) world.push_back({l.x, l.y, l.z});
+  }
+  j["keypoints_2d"] = keypoints;
+  j["joints_3d"] = joints;
+  j["landmarks"] = landmarks;
+  j["world_landmarks"] = world;
+  return j;
+}
+
+Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& options,
+           const std::string& json_path, const std::string& draw_path) {
+  VNECT_ASSIGN_OR_RETURN(const cv::Mat image, ReadImage(image_path));
+  VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(options));
+  VNECT_ASSIGN_OR_RETURN(const blazepose::BlazePoseResult result,
+                         regressor->ProcessFrame(image, /*timestamp_us=*/0));
+  PoseEstimate estimate;
+  if (result.detected) {
+    blazepose::LandmarksToJoints(result.landmarks, result.world_landmarks, &estimate.keypoints_2d,
+                                 &estimate.joints_3d_mm);
+  }
+  if (!json_path.empty()) {
+    std::ofstream file(json_path);
+    file << ResultJson(image, result, estimate).dump(1) << "\n";
+    if (!file) return UnavailableError("cannot write '" + json_path + "'");
+  }
+  if (!draw_path.empty()) {
+    const cv::Mat drawing = blazepose::DrawBlazePose(image, result, estimate);
+    bool written = false;
+    try {  // OpenCV reports an unknown extension by throwing.
+      written = cv::imwrite(draw_path, drawing);
+    } catch (const cv::Exception& e) {
+      return InvalidArgumentError("cannot write drawing '" + draw_path + "': " + e.what());
+    }
+    if (!written) return UnavailableError("cannot write drawing '" + draw_path + "'");
+  }
+  if (result.detected) {
+    std::printf("%s: person found (detector score %.3f, pose presence %.3f), %dx%d\n",
+                image_path.c_str(), result.detection ? result.detection->score : 0.0f,
+                result.pose_presence, image.cols, image.rows);
+  } else {
+    std::printf("%s: no person found\n", image_path.c_str());
+  }
+  return OkStatus();
+}
+
+int RunDetect(int argc, char** argv) {
+  CLI::App app("Find one person in a photo with BlazePose GHUM: 21 joints (2D px + 3D mm) and "
+               "MediaPipe's 33 landmarks.");
+  std::string image_path, model_name = "full", json_path, draw_path;
+  blazepose::BlazePoseOptions options;
+  options.model_dir = DefaultModelDir();
+  options.tracking = false;
+  app.add_option("--image", image_path, "photo to read (anything OpenCV decodes)")->required();
+  app.add_option("--model", model_name, "landmark network: lite, full or heavy")
+      ->check(CLI::IsMember({"lite", "full", "heavy"}))
+      ->capture_default_str();
+  app.add_option("--json", json_path, "write the result here as JSON");
+  app.add_option("--draw", draw_path, "write the photo with the landmarks drawn here (.png, .jpg)");
+  app.add_option("--model-dir", options.model_dir,
+                 "folder with the .tflite models (scripts/fetch_models.sh; default $VNECT_MODEL_DIR "
+                 "or the checkout's models/)")
+      ->capture_default_str();
+  app.add_option("--threads", options.num_threads, "inference threads")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  options.model = *blazepose::LandmarkModelFromName(model_name);
+
+  const Status status = Run(image_path, options, json_path, draw_path);
+  if (!status.ok()) {
+    std::fprintf(stderr, "vnect detect: %s\n", status.ToString().c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+VNECT_REGISTER_COMMAND("detect", "find one person's joints and landmarks in a photo (BlazePose)",
+                       RunDetect);
+
+}  // namespace vnect::app

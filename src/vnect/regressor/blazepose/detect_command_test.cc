@@ -1,0 +1,119 @@
+// Runs the built `vnect detect` as a user would: the JSON of issue 3 on a real photo, "detected":
+// false (exit 0) on a photo MediaPipe finds nobody in, and clear errors (exit 1) on bad input.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "vnect/regressor/blazepose/mediapipe_reference.h"
+
+namespace vnect::blazepose {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kVnect = std::string(VNECT_BINARY_DIR) + "/apps/vnect/vnect";
+const std::string kImages = std::string(VNECT_DATA_DIR) + "/images";
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together.
+};
+
+CommandResult RunDetect(const std::string& args) {
+  const std::string command = kVnect + " detect " + args + " 2>&1";
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vnect_detect_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream file(path);
+  return nlohmann::json::parse(file);
+}
+
+TEST(VnectDetect, WritesTheIssuesJsonAndADrawing) {
+  const fs::path dir = TempDir("standing");
+  const CommandResult r = RunDetect("--image " + kImages + "/standing_white_bg.jpg --model lite --json " +
+                                    (dir / "out.json").string() + " --draw " +
+                                    (dir / "out.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = ReadJson(dir / "out.json");
+  EXPECT_EQ(j["image_size"], nlohmann::json({368, 538}));
+  EXPECT_TRUE(j["detected"].get<bool>());
+  ASSERT_EQ(j["keypoints_2d"].size(), 21u);
+  ASSERT_EQ(j["joints_3d"].size(), 21u);
+  ASSERT_EQ(j["landmarks"].size(), 33u);
+  ASSERT_EQ(j["world_landmarks"].size(), 33u);
+  EXPECT_EQ(j["landmarks"][0].size(), 5u);
+  EXPECT_EQ(j["keypoints_2d"][0].size(), 3u);
+  // Pelvis (joint 14) is the 3D origin.
+  for (int a = 0; a < 3; ++a) EXPECT_EQ(j["joints_3d"][14][a].get<double>(), 0.0);
+  // The landmarks are MediaPipe's (lite, static mode) to well under a pixel.
+  const testing::ReferenceFrame ref = testing::ReadReference(
+      testing::ReferenceDir() + "/static/complexity_0/standing_white_bg.json");
+  for (int i = 0; i < 33; ++i) {
+    EXPECT_NEAR(j["landmarks"][i][0].get<double>(), ref.landmarks[i].x, 0.1) << i;
+    EXPECT_NEAR(j["landmarks"][i][1].get<double>(), ref.landmarks[i].y, 0.1) << i;
+    EXPECT_NEAR(j["world_landmarks"][i][2].get<double>(), ref.world_landmarks[i].z, 1e-3) << i;
+  }
+  // Joints are mm with y down: the right ankle is more than 50 cm below the pelvis.
+  EXPECT_GT(j["joints_3d"][10][1].get<double>(), 500.0);
+  EXPECT_TRUE(fs::file_size(dir / "out.png") > 1000);
+}
+
+TEST(VnectDetect, NobodyIsNotAnError) {
+  const fs::path dir = TempDir("catcher");
+  // MediaPipe's detector scores this crop 0.486 < 0.5: nobody.
+  const CommandResult r = RunDetect("--image " + kImages + "/crouching_catcher.png --model lite --json " +
+                                    (dir / "out.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = ReadJson(dir / "out.json");
+  EXPECT_FALSE(j["detected"].get<bool>());
+  EXPECT_TRUE(j["landmarks"].empty());
+  EXPECT_EQ(j["image_size"], nlohmann::json({224, 224}));
+}
+
+TEST(VnectDetect, BadInputsFailWithAMessage) {
+  const fs::path dir = TempDir("bad");
+  auto expect_error = [](const CommandResult& r, const std::string& words) {
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(words), std::string::npos) << r.output;
+  };
+  expect_error(RunDetect("--image /no/such/photo.jpg"), "does not exist");
+  std::ofstream(dir / "empty.jpg").close();
+  expect_error(RunDetect("--image " + (dir / "empty.jpg").string()), "empty file");
+  std::ofstream(dir / "text.png") << "this is not a picture\n";
+  expect_error(RunDetect("--image " + (dir / "text.png").string()), "not an image");
+  expect_error(RunDetect("--image " + kImages + "/standing_white_bg.jpg --model-dir " +
+                         dir.string()),
+               "scripts/fetch_models.sh");
+  expect_error(RunDetect("--image " + kImages + "/standing_white_bg.jpg --model lite --draw " +
+                         (dir / "out.unknown").string()),
+               "cannot write drawing");
+  const CommandResult bad_model = RunDetect("--image x.jpg --model medium");
+  EXPECT_NE(bad_model.exit_code, 0);
+  EXPECT_NE(bad_model.output.find("medium"), std::string::npos) << bad_model.output;
+}
+
+}  // namespace
+}  // namespace vnect::blazepose
