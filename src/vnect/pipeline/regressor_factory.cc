@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "vnect/regressor/blazepose/blazepose_regressor.h"
+#include "vnect/regressor/location_map/location_map_regressor.h"
 
 namespace vnect {
 namespace {
@@ -46,8 +47,7 @@ StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& 
   VNECT_RETURN_IF_ERROR(options.Validate());
   VNECT_ASSIGN_OR_RETURN(RegressorSpec parsed, ParseRegressorSpec(spec));
   if (parsed.kind == RegressorSpec::Kind::kLocationMap) {
-    return UnimplementedError("--model " + spec +
-                              ": location-map networks are not part of this build yet");
+    return location_map::CreateLocationMapRegressor(parsed.description_path);
   }
   blazepose::BlazePoseOptions blazepose_options;
   blazepose_options.model = *blazepose::LandmarkModelFromName(parsed.blazepose_model);

@@ -100,6 +100,8 @@ TEST(VnectRun, BadOptions) {
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --person-height-mm -5"), "height");
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --camera /no/such/cam.yml"),
                         "/no/such/cam.yml");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --model vnect:/no/such/desc.json"),
+                        "/no/such/desc.json");
 }
 
 TEST(VnectRun, WritesEveryOutputForAShortRun) {
