@@ -22,3 +22,12 @@ vnect_test(run_command_test
 if(TARGET run_command_test)
   add_dependencies(run_command_test vnect)
 endif()
+
+# three.js's BVHLoader imports what `vnect run --bvh` writes for the shared video (skipped
+# without tools/js/node_modules).
+if(VNECT_BUILD_TESTS)
+  add_test(NAME run_bvh_threejs_import
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bvh_threejs_test.sh $<TARGET_FILE:vnect>
+                   ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR}/tools/js)
+  set_tests_properties(run_bvh_threejs_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
