@@ -5,3 +5,11 @@ vnect_module(eval
 vnect_test(eval_test
   SOURCES metrics_test.cc synthetic_observations_test.cc
   DEPS vnect_eval)
+
+# `vnect synth` and `vnect eval` as a user runs them.
+vnect_test(synth_eval_command_test
+  SOURCES synth_eval_command_test.cc
+  DEPS nlohmann_json::nlohmann_json)
+if(TARGET synth_eval_command_test)
+  add_dependencies(synth_eval_command_test vnect)
+endif()
