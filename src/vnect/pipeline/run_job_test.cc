@@ -9,10 +9,12 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
 
 #include "vnect/fitting/root_solver.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/video/frame_source.h"
 
 namespace vnect {
 namespace {
@@ -153,6 +155,44 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   ASSERT_TRUE(poses.ok()) << poses.status().ToString();
   EXPECT_EQ(static_cast<int64_t>(poses->size()), summary.frames);
   EXPECT_TRUE(fs::exists(options.bvh_path));
+}
+
+TEST(RunJob, PersonWhoLeavesIsUntrackedAndRecoveredOnReturn) {
+  // The shared video's frames 0–29, then 15 empty (white) frames, then frames 30–59.
+  fs::path dir = fs::temp_directory_path() / "vnect_run_job_test_leave";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string clip = (dir / "leave_and_return.avi").string();
+  {
+    auto source = OpenFrameSource(kVideo, {});
+    ASSERT_TRUE(source.ok());
+    cv::VideoWriter writer(clip, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25, cv::Size(960, 540));
+    ASSERT_TRUE(writer.isOpened());
+    for (int i = 0; i < 60; ++i) {
+      if (i == 30) {
+        for (int k = 0; k < 15; ++k) writer.write(cv::Mat(540, 960, CV_8UC3, cv::Scalar(250, 250, 250)));
+      }
+      writer.write((**(*source)->Next()).bgr);
+    }
+  }
+  RunJobOptions options;
+  options.input = clip;
+  options.model = "lite";
+  options.regressor.model_dir = VNECT_MODEL_DIR;
+  auto job = RunJob::Create(options);
+  ASSERT_TRUE(job.ok()) << job.status().ToString();
+  std::vector<TrackingState> states;
+  PipelineSummary summary;
+  ASSERT_TRUE((*job)->Run([&](const FrameResult& r, const PipelineSummary&) {
+                  states.push_back(r.pose.state);
+                }, &summary).ok());
+  ASSERT_EQ(states.size(), 75u);
+  for (int i = 0; i < 30; ++i) EXPECT_NE(states[i], TrackingState::kUntracked) << i;
+  for (int i = 30; i < 45; ++i) EXPECT_EQ(states[i], TrackingState::kUntracked) << i;
+  // The detector finds her again on the first frame she is back.
+  for (int i = 45; i < 75; ++i) EXPECT_NE(states[i], TrackingState::kUntracked) << i;
+  EXPECT_EQ(summary.losses, 1);
+  EXPECT_EQ(summary.tracked_frames, 60);
 }
 
 }  // namespace
