@@ -1,5 +1,5 @@
-// Speed of the BlazePose regressor per frame (tracking mode and with the detector) and of its
-// pre/post-processing alone, on a frame of the shared video (960 × 540).
+// Speed of the BlazePose regressor per frame (tracking mode and with the detector, 1 and 2
+// threads) and of its pre/post-processing alone, on a frame of the shared video (960 × 540).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -8,6 +8,7 @@
 #include <glog/logging.h>
 #include <opencv2/videoio.hpp>
 
+#include "vnect/regressor/blazepose/aux_landmark_smoother.h"
 #include "vnect/regressor/blazepose/blazepose_regressor.h"
 #include "vnect/regressor/blazepose/image_to_tensor.h"
 #include "vnect/regressor/blazepose/joint_mapping.h"
@@ -70,76 +71,104 @@ void ModelArgs(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_RegressorWithDetector)->Apply(ModelArgs);
 BENCHMARK(BM_RegressorTracking)->Apply(ModelArgs);
 
-// Everything but the two networks for one frame with the detector: the 224 letterbox, anchor
-// decoding + weighted NMS on the detector's real outputs, the region, the 256 crop, landmark
-// decoding + heatmap refinement + projection + world rotation on the landmark model's real
-// outputs, and the 33 → 21 mapping.
-void BM_PrePostProcessing(benchmark::State& state) {
+// Real network outputs for the video frame, computed once, so that pre/post-processing can be
+// timed without the networks.
+struct RealOutputs {
+  std::vector<Anchor> anchors = GenerateSsdAnchors(SsdAnchorOptions{});
+  std::vector<float> boxes, scores, landmarks, heatmap, world;
+};
+
+const RealOutputs& Outputs() {
+  static const RealOutputs outputs = [] {
+    RealOutputs o;
+    const cv::Mat& frame = VideoFrame();
+    const std::string dir = VNECT_MODEL_DIR;
+    auto detector = infer::Interpreter::Create(dir + "/pose_detection.tflite", {});
+    auto landmarker = infer::Interpreter::Create(dir + "/pose_landmark_full.tflite", {});
+    CHECK(detector.ok() && landmarker.ok());
+    auto copy = [](infer::Interpreter& model, const char* name) {
+      const int i = *model.FindOutput(name);
+      const float* p = model.output_data(i);
+      return std::vector<float>(p, p + model.outputs()[i].num_elements());
+    };
+    RotatedRect whole{0.5f * frame.cols, 0.5f * frame.rows, float(frame.cols), float(frame.rows), 0};
+    const LetterboxPadding padding = PadRoiToAspect(224, 224, &whole);
+    ImageToTensor(frame, whole, {224, 224, -1.0f, 1.0f, BorderMode::kZero},
+                  (*detector)->input_data(0));
+    CHECK((*detector)->Invoke().ok());
+    o.boxes = copy(**detector, "Identity");
+    o.scores = copy(**detector, "Identity_1");
+    const auto found = WeightedNonMaxSuppression(DecodeDetections(o.boxes, o.scores, o.anchors, {}), 0.3f);
+    CHECK(!found.empty());
+    const PoseDetection d = RemoveDetectionLetterbox(found[0], padding);
+    const NormalizedRect roi =
+        RoiFromAlignmentPoints(d.keypoints[0], d.keypoints[1], frame.cols, frame.rows, 1.25f);
+    ImageToTensor(frame, ToPixels(roi, frame.cols, frame.rows),
+                  {256, 256, 0.0f, 1.0f, BorderMode::kReplicate}, (*landmarker)->input_data(0));
+    CHECK((*landmarker)->Invoke().ok());
+    o.landmarks = copy(**landmarker, "Identity");
+    o.heatmap = copy(**landmarker, "Identity_3");
+    o.world = copy(**landmarker, "Identity_4");
+    return o;
+  }();
+  return outputs;
+}
+
+// The detector's share of a frame without the network: the 224 letterbox of the 960 × 540 frame,
+// anchor decoding + weighted NMS on the detector's real outputs, letterbox removal, the region.
+void BM_DetectorPrePost(benchmark::State& state) {
   const cv::Mat& frame = VideoFrame();
-  BlazePoseOptions options;
-  options.model_dir = VNECT_MODEL_DIR;
-  infer::InterpreterOptions io;
-  auto detector = infer::Interpreter::Create(options.model_dir + "/pose_detection.tflite", io);
-  auto landmarker = infer::Interpreter::Create(options.model_dir + "/pose_landmark_full.tflite", io);
-  CHECK(detector.ok() && landmarker.ok());
-  const std::vector<Anchor> anchors = GenerateSsdAnchors(SsdAnchorOptions{});
-  std::vector<float> det_input(224 * 224 * 3), lm_input(256 * 256 * 3);
-
-  // One real pass to get real network outputs.
-  RotatedRect whole{0.5f * frame.cols, 0.5f * frame.rows, float(frame.cols), float(frame.rows), 0};
-  const LetterboxPadding padding = PadRoiToAspect(224, 224, &whole);
-  TensorTransformOptions det_transform{224, 224, -1.0f, 1.0f, BorderMode::kZero};
-  ImageToTensor(frame, whole, det_transform, (*detector)->input_data(0));
-  CHECK((*detector)->Invoke().ok());
-  const std::vector<float> boxes((*detector)->output_data(*(*detector)->FindOutput("Identity")),
-                                 (*detector)->output_data(*(*detector)->FindOutput("Identity")) +
-                                     anchors.size() * 12);
-  const float* score_data = (*detector)->output_data(*(*detector)->FindOutput("Identity_1"));
-  const std::vector<float> scores(score_data, score_data + anchors.size());
-  auto detections = WeightedNonMaxSuppression(DecodeDetections(boxes, scores, anchors, {}), 0.3f);
-  CHECK(!detections.empty());
-  const PoseDetection detection = RemoveDetectionLetterbox(detections[0], padding);
-  const NormalizedRect roi = RoiFromAlignmentPoints(detection.keypoints[0], detection.keypoints[1],
-                                                    frame.cols, frame.rows, 1.25f);
-  TensorTransformOptions lm_transform{256, 256, 0.0f, 1.0f, BorderMode::kReplicate};
-  ImageToTensor(frame, ToPixels(roi, frame.cols, frame.rows), lm_transform,
-                (*landmarker)->input_data(0));
-  CHECK((*landmarker)->Invoke().ok());
-  auto copy = [&](const char* name) {
-    const int i = *(*landmarker)->FindOutput(name);
-    const float* p = (*landmarker)->output_data(i);
-    return std::vector<float>(p, p + (*landmarker)->outputs()[i].num_elements());
-  };
-  const std::vector<float> raw_landmarks = copy("Identity"), heatmap = copy("Identity_3"),
-                           raw_world = copy("Identity_4");
-
+  const RealOutputs& o = Outputs();
+  std::vector<float> input(224 * 224 * 3);
   for (auto _ : state) {
     RotatedRect letterbox{0.5f * frame.cols, 0.5f * frame.rows, float(frame.cols),
                           float(frame.rows), 0};
     const LetterboxPadding pad = PadRoiToAspect(224, 224, &letterbox);
-    ImageToTensor(frame, letterbox, det_transform, det_input.data());
-    auto found = WeightedNonMaxSuppression(DecodeDetections(boxes, scores, anchors, {}), 0.3f);
+    ImageToTensor(frame, letterbox, {224, 224, -1.0f, 1.0f, BorderMode::kZero}, input.data());
+    const auto found = WeightedNonMaxSuppression(DecodeDetections(o.boxes, o.scores, o.anchors, {}), 0.3f);
     const PoseDetection d = RemoveDetectionLetterbox(found[0], pad);
-    const NormalizedRect r =
-        RoiFromAlignmentPoints(d.keypoints[0], d.keypoints[1], frame.cols, frame.rows, 1.25f);
-    ImageToTensor(frame, ToPixels(r, frame.cols, frame.rows), lm_transform, lm_input.data());
-    std::vector<Landmark> landmarks = DecodeLandmarks(raw_landmarks, 256);
-    RefineLandmarksFromHeatmap(heatmap, 64, 64, 7, 0.5f, &landmarks);
-    ProjectLandmarksToImage(r, &landmarks);
-    std::vector<Landmark> world = DecodeWorldLandmarks(raw_world, r, landmarks);
+    benchmark::DoNotOptimize(
+        RoiFromAlignmentPoints(d.keypoints[0], d.keypoints[1], frame.cols, frame.rows, 1.25f));
+    benchmark::DoNotOptimize(input.data());
+  }
+}
+BENCHMARK(BM_DetectorPrePost)->Unit(benchmark::kMicrosecond);
+
+// A tracking frame's share without the network: the rotated 256 crop, landmark decoding +
+// heatmap refinement + projection + world rotation on the landmark model's real outputs, the
+// aux smoothing and next region, and the 33 → 21 mapping.
+void BM_LandmarkPrePost(benchmark::State& state) {
+  const cv::Mat& frame = VideoFrame();
+  const RealOutputs& o = Outputs();
+  const NormalizedRect roi{0.516f, 0.499f, 0.583f, 1.036f, 0.049f};  // Frame 0's, from MediaPipe.
+  std::vector<float> input(256 * 256 * 3);
+  AuxLandmarkSmoother smoother;
+  int64_t t_us = 0;
+  for (auto _ : state) {
+    ImageToTensor(frame, ToPixels(roi, frame.cols, frame.rows),
+                  {256, 256, 0.0f, 1.0f, BorderMode::kReplicate}, input.data());
+    std::vector<Landmark> landmarks = DecodeLandmarks(o.landmarks, 256);
+    RefineLandmarksFromHeatmap(o.heatmap, 64, 64, 7, 0.5f, &landmarks);
+    ProjectLandmarksToImage(roi, &landmarks);
+    const std::vector<Landmark> world = DecodeWorldLandmarks(o.world, roi, landmarks);
     for (Landmark& l : landmarks) {
       l.x *= frame.cols;
       l.y *= frame.rows;
     }
+    const auto aux = smoother.Apply({Point2f{landmarks[33].x, landmarks[33].y},
+                                     Point2f{landmarks[34].x, landmarks[34].y}},
+                                    t_us += 40'000);
+    benchmark::DoNotOptimize(RoiFromAlignmentPoints(
+        {aux[0].x / frame.cols, aux[0].y / frame.rows}, {aux[1].x / frame.cols, aux[1].y / frame.rows},
+        frame.cols, frame.rows, 1.25f));
     Keypoints2D keypoints;
     Joints3D joints;
     LandmarksToJoints(landmarks, world, &keypoints, &joints);
     benchmark::DoNotOptimize(joints);
-    benchmark::DoNotOptimize(det_input.data());
-    benchmark::DoNotOptimize(lm_input.data());
+    benchmark::DoNotOptimize(input.data());
   }
 }
-BENCHMARK(BM_PrePostProcessing)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LandmarkPrePost)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace vnect::blazepose

@@ -41,37 +41,50 @@ void ImageToTensor(const cv::Mat& bgr, const RotatedRect& roi,
   const bool zero_border = options.border == BorderMode::kZero;
   const int out_w = options.output_width;
   const int out_h = options.output_height;
+  const uint8_t* data = bgr.data;
+  const size_t step = bgr.step;
+  const float inv_out_w = 1.0f / out_w;
+  // Bilinear between the four pixel centres around (x, y), BGR → RGB; (fx, fy) are already
+  // clamped so that the 2 × 2 neighbourhood lies in the image.
+  auto sample = [&](float fx, float fy, int x1_step, size_t y1_step, float* out) {
+    const int x0 = static_cast<int>(fx);
+    const int y0 = static_cast<int>(fy);
+    const float ax = fx - x0;
+    const float ay = fy - y0;
+    const uint8_t* p00 = data + y0 * step + x0 * 3;
+    const uint8_t* p01 = p00 + x1_step;
+    const uint8_t* p10 = p00 + y1_step;
+    const uint8_t* p11 = p10 + x1_step;
+    for (int ch = 0; ch < 3; ++ch) {  // ch counts RGB; the image is BGR.
+      const int k = 2 - ch;
+      const float top = p00[k] + ax * (p01[k] - p00[k]);
+      const float bottom = p10[k] + ax * (p11[k] - p10[k]);
+      out[ch] = (top + ay * (bottom - top)) * alpha + beta;
+    }
+  };
   for (int j = 0; j < out_h; ++j) {
     const float v = (j + 0.5f) / out_h;
-    float* out_row = tensor + static_cast<size_t>(j) * out_w * 3;
-    for (int i = 0; i < out_w; ++i) {
-      const float u = (i + 0.5f) / out_w;
-      const float x = m00 * u + m01 * v + t0;  // Image pixels, continuous.
-      const float y = m10 * u + m11 * v + t1;
-      float* out = out_row + i * 3;
+    const float row_x = m01 * v + t0;
+    const float row_y = m11 * v + t1;
+    float* out = tensor + static_cast<size_t>(j) * out_w * 3;
+    for (int i = 0; i < out_w; ++i, out += 3) {
+      const float u = (i + 0.5f) * inv_out_w;
+      const float x = m00 * u + row_x;  // Image pixels, continuous.
+      const float y = m10 * u + row_y;
+      if (x >= 0.5f && y >= 0.5f && x < width - 0.5f && y < height - 0.5f) {
+        sample(x - 0.5f, y - 0.5f, 3, step, out);  // Interior: no clamping needed.
+        continue;
+      }
       if (zero_border && (x < 0.0f || x > width || y < 0.0f || y > height)) {
         out[0] = out[1] = out[2] = beta;
         continue;
       }
-      // Bilinear between the four pixel centres around (x, y), edges clamped.
+      // Edge: clamp to the outermost pixel centres (replicated border).
       const float fx = std::clamp(x - 0.5f, 0.0f, static_cast<float>(width - 1));
       const float fy = std::clamp(y - 0.5f, 0.0f, static_cast<float>(height - 1));
-      const int x0 = static_cast<int>(fx);
-      const int y0 = static_cast<int>(fy);
-      const int x1 = std::min(x0 + 1, width - 1);
-      const int y1 = std::min(y0 + 1, height - 1);
-      const float ax = fx - x0;
-      const float ay = fy - y0;
-      const uint8_t* p00 = bgr.ptr<uint8_t>(y0) + x0 * 3;
-      const uint8_t* p01 = bgr.ptr<uint8_t>(y0) + x1 * 3;
-      const uint8_t* p10 = bgr.ptr<uint8_t>(y1) + x0 * 3;
-      const uint8_t* p11 = bgr.ptr<uint8_t>(y1) + x1 * 3;
-      for (int ch = 0; ch < 3; ++ch) {  // ch counts RGB; the image is BGR.
-        const int k = 2 - ch;
-        const float top = p00[k] + ax * (p01[k] - p00[k]);
-        const float bottom = p10[k] + ax * (p11[k] - p10[k]);
-        out[ch] = (top + ay * (bottom - top)) * alpha + beta;
-      }
+      const bool last_col = static_cast<int>(fx) >= width - 1;
+      const bool last_row = static_cast<int>(fy) >= height - 1;
+      sample(fx, fy, last_col ? 0 : 3, last_row ? 0 : step, out);
     }
   }
 }
