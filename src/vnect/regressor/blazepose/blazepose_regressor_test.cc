@@ -89,6 +89,29 @@ PixelErrors CompareFrame(const BlazePoseResult& ours, const ReferenceFrame& ref,
   return errors;
 }
 
+TEST(BlazePoseRegressor, MissingModelSaysHowToFetchIt) {
+  BlazePoseOptions options;
+  options.model_dir = ::testing::TempDir() + "/no_models_here";
+  auto regressor = BlazePoseRegressor::Create(options);
+  ASSERT_FALSE(regressor.ok());
+  EXPECT_EQ(regressor.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(regressor.status().message().find("scripts/fetch_models.sh"), std::string::npos)
+      << regressor.status().ToString();
+}
+
+TEST(BlazePoseRegressor, RejectsEmptyAndNonBgrImages) {
+  auto regressor = MakeRegressor(LandmarkModel::kLite, /*tracking=*/true);
+  ASSERT_NE(regressor, nullptr);
+  EXPECT_EQ(regressor->Process(cv::Mat(), 0).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(regressor->Process(cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)), 0).status().code(),
+            StatusCode::kInvalidArgument);
+  // A blank image is valid input with nobody in it.
+  auto blank = regressor->Process(cv::Mat(240, 320, CV_8UC3, cv::Scalar(255, 255, 255)), 0);
+  ASSERT_TRUE(blank.ok()) << blank.status().ToString();
+  EXPECT_FALSE(blank->detected);
+  EXPECT_TRUE(blank->from_detector);
+}
+
 class BlazePoseReference : public ::testing::TestWithParam<int> {};
 
 TEST_P(BlazePoseReference, PhotosMatchMediaPipe) {
