@@ -232,6 +232,22 @@ double FloorHeight(const std::vector<Joints3D>& frames) {
   return lowest[k];
 }
 
+// The index of the frame after the last implausible jump among the first max(10, 5 %) frames
+// (0 if there is none): the frames before it are a rest pose or a blend, not the motion.
+int LeadingFramesBeforeLastJump(const std::vector<Joints3D>& frames, double max_step_mm) {
+  const size_t search = std::min(frames.size(), std::max<size_t>(10, frames.size() / 20));
+  int start = 0;
+  for (size_t t = 1; t < search; ++t) {
+    for (int j = 0; j < kNumJoints; ++j) {
+      if ((frames[t][j] - frames[t - 1][j]).norm() > max_step_mm) {
+        start = static_cast<int>(t);
+        break;
+      }
+    }
+  }
+  return start;
+}
+
 bool RootHasPositionChannels(const BvhJoint& root) {
   return std::any_of(root.channels.begin(), root.channels.end(), [](BvhChannel c) {
     return c == BvhChannel::kXposition || c == BvhChannel::kYposition ||
@@ -245,6 +261,10 @@ Status MocapClipOptions::Validate() const {
   if (!std::isfinite(unit_mm) || unit_mm < 0) {
     return InvalidArgumentError("unit_mm must be >= 0 (0 = detect), got " +
                                 std::to_string(unit_mm));
+  }
+  if (!(max_joint_speed_m_s > 0) || !std::isfinite(max_joint_speed_m_s)) {
+    return InvalidArgumentError("max_joint_speed_m_s must be > 0, got " +
+                                std::to_string(max_joint_speed_m_s));
   }
   if (!std::isfinite(frame_time_s) || frame_time_s < 0) {
     return InvalidArgumentError("frame_time_s must be >= 0 (0 = the file's), got " +
@@ -303,6 +323,12 @@ StatusOr<MocapClip> MocapClipFromBvh(const BvhClip& bvh, const MocapClipOptions&
         for (Eigen::Vector3d& x : p) x += shift_mm;
       }
     }
+  }
+  if (options.trim_leading_jumps) {
+    clip.trimmed_leading_frames = LeadingFramesBeforeLastJump(
+        clip.frames_mm, options.max_joint_speed_m_s * clip.frame_time_s * 1000.0);
+    clip.frames_mm.erase(clip.frames_mm.begin(),
+                         clip.frames_mm.begin() + clip.trimmed_leading_frames);
   }
   return clip;
 }

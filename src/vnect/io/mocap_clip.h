@@ -17,6 +17,12 @@ struct MocapClipOptions {
   // Seconds per frame; 0 = the file's "Frame Time" (which some files get wrong, e.g.
   // cmu_secondlife/05_01_walk.bvh says 25 fps but holds 120 fps motion).
   double frame_time_s = 0.0;
+  // Drop leading frames that end in a jump no body can make (some clips start with a rest or
+  // T-pose frame somewhere else: cmu/01_01 moves a hand 0.7 m between frames 0 and 1 at 120 Hz,
+  // cmu_iclone_ccrig/007_12 a foot 2.9 m). A jump is a joint faster than max_joint_speed_m_s
+  // between consecutive frames; only the first max(10, 5 %) frames are searched.
+  bool trim_leading_jumps = true;
+  double max_joint_speed_m_s = 15.0;  // > 0; sprinting feet and hands stay below ~10 m/s.
 
   Status Validate() const;
 };
@@ -32,6 +38,7 @@ struct MocapClip {
   // Whether the root's position channels were read as relative to its OFFSET (see
   // MocapClipFromBvh).
   bool root_offset_added = false;
+  int trimmed_leading_frames = 0;  // Frames dropped by trim_leading_jumps.
   double frame_time_s = 0.0;
   std::vector<Joints3D> frames_mm;
 };

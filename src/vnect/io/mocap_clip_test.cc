@@ -118,6 +118,27 @@ TEST(MocapClip, CharacterCreatorRootIsReadRelativeToItsOffset) {
   EXPECT_GT(clip->frames_mm[0][kPelvis].y(), 800.0);
 }
 
+TEST(MocapClip, DropsLeadingFramesThatEndInAJump) {
+  const std::string dir = std::string(VNECT_DATA_DIR) + "/bvh/";
+  const std::pair<const char*, int> cases[] = {
+      {"cmu/01_01.bvh", 1},                             // Hand jumps 0.7 m at frame 1 (120 Hz).
+      {"more/cmu_iclone_ccrig/007_12.bvh", 1},          // Foot jumps 2.9 m at frame 1.
+      {"more/cmu_secondlife/acrnn_martial_04.bvh", 4},  // Blends out of a T-pose.
+      {"bandai_namco/dataset-1_walk_normal_001.bvh", 0},
+  };
+  for (const auto& [file, trimmed] : cases) {
+    const auto bvh = ReadBvh(dir + file);
+    ASSERT_TRUE(bvh.ok());
+    const auto clip = MocapClipFromBvh(*bvh);
+    ASSERT_TRUE(clip.ok());
+    EXPECT_EQ(clip->trimmed_leading_frames, trimmed) << file;
+    EXPECT_EQ(static_cast<int>(clip->frames_mm.size()), bvh->num_frames() - trimmed) << file;
+    const auto untrimmed = MocapClipFromBvh(*bvh, {.trim_leading_jumps = false});
+    ASSERT_TRUE(untrimmed.ok());
+    EXPECT_EQ(untrimmed->frames_mm.size(), static_cast<size_t>(bvh->num_frames()));
+  }
+}
+
 TEST(MocapClip, OptionsOverrideUnitAndFrameTime) {
   const auto clip = LoadMocapClip(std::string(VNECT_DATA_DIR) + "/bvh/cmu/01_01.bvh",
                                   {.unit_mm = 10.0, .frame_time_s = 0.01});
