@@ -18,6 +18,8 @@ NormalizedRect RoiFromAlignmentPoints(const Point2f& center, const Point2f& scal
   rect.x_center = x0 / image_width;
   rect.y_center = y0 / image_height;
   rect.rotation = NormalizeRadians(kTargetAngle - std::atan2(-(y1 - y0), x1 - x0));
+  // MediaPipe stores the square normalised, then RectTransformationCalculator takes the long side
+  // back in pixels; the round trip is kept so that the float results are MediaPipe's.
   const float long_side = std::max(box_size / image_width * image_width,
                                    box_size / image_height * image_height);
   rect.width = long_side / image_width * scale;
