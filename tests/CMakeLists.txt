@@ -2,3 +2,11 @@
 vnect_test(backend_accuracy_test
   SOURCES backend_accuracy_test.cc
   DEPS vnect_fitting vnect_eval vnect_io)
+
+# three.js's BVHLoader imports what `vnect fit --bvh` writes (skipped without tools/js/node_modules).
+if(VNECT_BUILD_TESTS)
+  add_test(NAME bvh_threejs_import
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bvh_threejs_test.sh $<TARGET_FILE:vnect>
+                   ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR}/tools/js)
+  set_tests_properties(bvh_threejs_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

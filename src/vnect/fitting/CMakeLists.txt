@@ -7,3 +7,7 @@ vnect_test(fitting_test
   SOURCES pose_model_test.cc cost_terms_test.cc retarget_test.cc root_solver_test.cc
           skeleton_fitter_test.cc skeleton_tracker_test.cc
   DEPS vnect_fitting)
+
+vnect_benchmark(skeleton_tracker_benchmark
+  SOURCES skeleton_tracker_benchmark.cc
+  DEPS vnect_fitting vnect_eval vnect_io)

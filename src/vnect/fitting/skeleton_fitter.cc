@@ -25,6 +25,9 @@ Status SkeletonFitterOptions::Validate() const {
     return InvalidArgumentError("fitter function_tolerance must be > 0");
   }
   if (max_gap_us <= 0) return InvalidArgumentError("fitter max_gap_us must be > 0");
+  if (!(max_mean_reprojection_px > 0.0)) {
+    return InvalidArgumentError("fitter max_mean_reprojection_px must be > 0");
+  }
   return OkStatus();
 }
 
@@ -128,21 +131,33 @@ double SkeletonFitter::TermCost(const std::vector<std::unique_ptr<Term>>& terms)
 
 StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timestamp_us) {
   const Stopwatch stopwatch;
-  FitSummary summary;
   target_ = target;
-
   // Temporal context: a gap (or a non-increasing timestamp) ends it.
   const int64_t dt_us = timestamp_us - previous_timestamp_us_;
   if (has_previous_ && (dt_us <= 0 || dt_us > options_.max_gap_us)) Reset();
 
+  const bool warm = has_previous_;
+  VNECT_ASSIGN_OR_RETURN(FitResult result, Solve(timestamp_us));
+  if (warm && result.summary.mean_reprojection_px > options_.max_mean_reprojection_px) {
+    Reset();
+    VNECT_ASSIGN_OR_RETURN(result, Solve(timestamp_us));
+    result.summary.reinitialized = true;
+  }
+  result.summary.time_us = stopwatch.ElapsedMicros();
+  return result;
+}
+
+StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
+  FitSummary summary;
+  const int64_t dt_us = timestamp_us - previous_timestamp_us_;
   if (!has_previous_) {
     std::array<bool, kNumJoints> present;
-    for (int j = 0; j < kNumJoints; ++j) present[j] = target.joints_3d_weight[j] > 0.0;
-    const JointRotations rotations = AlignToPositions(model_.skeleton(), target.joints_3d_mm, present);
+    for (int j = 0; j < kNumJoints; ++j) present[j] = target_.joints_3d_weight[j] > 0.0;
+    const JointRotations rotations = AlignToPositions(model_.skeleton(), target_.joints_3d_mm, present);
     const Joints3D relative = ForwardKinematics(model_.skeleton(), rotations, Eigen::Vector3d::Zero());
     VNECT_ASSIGN_OR_RETURN(const Eigen::Vector3d root,
-                           SolveRootPosition(camera_, relative, target.keypoints_px,
-                                             target.keypoints_weight));
+                           SolveRootPosition(camera_, relative, target_.keypoints_px,
+                                             target_.keypoints_weight));
     model_.SetReference(rotations);
     x_.setZero();
     x_.head<3>() = root;
@@ -170,6 +185,16 @@ StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timesta
   summary.rotation_prior_cost = TermCost(rotation_prior_cost_);
   summary.total_cost = summary.ik_cost + summary.projection_cost + summary.smoothness_cost +
                        summary.depth_cost + summary.rotation_prior_cost;
+  double reprojection_sum = 0.0;
+  int reprojection_count = 0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!(target_.keypoints_weight[j] > 0.0)) continue;
+    const Eigen::Vector3d& p = result.joints_3d_global_mm[j];
+    reprojection_sum += p.z() > 1.0 ? (camera_.Project<double>(p) - target_.keypoints_px[j]).norm()
+                                    : 1e6;
+    ++reprojection_count;
+  }
+  summary.mean_reprojection_px = reprojection_count > 0 ? reprojection_sum / reprojection_count : 0.0;
 
   // History for the next frame.
   if (has_previous_) {
@@ -182,8 +207,6 @@ StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timesta
   has_previous_ = true;
   previous_timestamp_us_ = timestamp_us;
   previous_rotations_ = result.rotations;
-
-  summary.time_us = stopwatch.ElapsedMicros();
   result.summary = summary;
   return result;
 }

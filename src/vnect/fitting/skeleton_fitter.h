@@ -51,6 +51,10 @@ struct SkeletonFitterOptions {
   int max_iterations = 10;
   // Relative cost decrease below which a solve stops (Ceres' function_tolerance); > 0.
   double function_tolerance = 1e-7;
+  // Tracking-failure detection: a warm-started solve whose mean re-projection error over the
+  // confident joints exceeds this is discarded and the frame re-initialised from closed form
+  // (the temporal terms can carry a weakly observed depth away after a jump in the input), px; > 0.
+  double max_mean_reprojection_px = 25.0;
   // A timestamp gap longer than this ends the temporal terms and re-initialises from closed form,
   // µs; > 0.
   int64_t max_gap_us = 500'000;
@@ -61,6 +65,8 @@ struct SkeletonFitterOptions {
 // How the fit of one frame went (Ceres' Summary in small, STYLE.md rule 4).
 struct FitSummary {
   bool initialized = false;  // This frame started from the closed-form initialisation.
+  bool reinitialized = false;  // The warm-started solve failed and was replaced (see options).
+  double mean_reprojection_px = 0.0;  // Over joints with keypoint weight > 0.
   int iterations = 0;        // Levenberg–Marquardt iterations.
   // The weighted energy terms at the solution (ω · E, in the units of SkeletonFitterOptions; the
   // plain L2 values, before any robust loss).
@@ -110,6 +116,8 @@ class SkeletonFitter {
  private:
   SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& camera,
                  const SkeletonFitterOptions& options);
+  // One solve from the current state (warm or closed-form start).
+  StatusOr<FitResult> Solve(int64_t timestamp_us);
   // Weighted energy of terms at x_.
   double TermCost(const ceres::CostFunction& term);
   template <typename Term>

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# CI test: a BVH written by `vnect fit` imports into three.js's BVHLoader (npm `three`, pinned in
+# tools/js/package.json) without console errors, with 21 joints and one frame per observation.
+# Usage: bvh_threejs_test.sh VNECT_BINARY DATA_DIR TOOLS_JS_DIR. Exit 77 (skipped) without node_modules.
+set -euo pipefail
+VNECT=$1
+DATA=$2
+JS=$3
+if [ ! -d "$JS/node_modules/three" ]; then
+  echo "SKIPPED: $JS/node_modules is missing; run 'npm ci' in tools/js (scripts/setup.sh does)"
+  exit 77
+fi
+command -v node >/dev/null || { echo "SKIPPED: node is not installed"; exit 77; }
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+"$VNECT" synth --bvh "$DATA/bvh/bandai_namco/dataset-1_walk_normal_001.bvh" \
+  --out "$WORK/obs.jsonl" --truth "$WORK/truth.jsonl"
+"$VNECT" fit --observations "$WORK/obs.jsonl" --out "$WORK/poses.jsonl" --bvh "$WORK/walk.bvh"
+frames=$(grep -c . "$WORK/obs.jsonl")
+node "$JS/check_bvh.mjs" "$WORK/walk.bvh" 21 "$frames"
