@@ -73,11 +73,11 @@ class BlazePoseRegressor : public PoseRegressor {
   void Reset() override;
   std::string name() const override;
 
-  // The two stages alone, for tests and benchmarks.
+ private:
+  // The two stages: the best detection (image-normalised) or none; the landmarks in `roi`.
   StatusOr<std::optional<PoseDetection>> Detect(const cv::Mat& bgr_image);
   StatusOr<BlazePoseResult> LandmarksInRoi(const cv::Mat& bgr_image, const NormalizedRect& roi);
 
- private:
   BlazePoseRegressor(const BlazePoseOptions& options,
                      std::unique_ptr<infer::Interpreter> detector,
                      std::unique_ptr<infer::Interpreter> landmarker);
