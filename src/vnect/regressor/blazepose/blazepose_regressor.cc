@@ -255,7 +255,13 @@ StatusOr<BlazePoseResult> BlazePoseRegressor::ProcessFrame(const cv::Mat& bgr_im
   result.next_roi = RoiFromAlignmentPoints({aux[0].x / width, aux[0].y / height},
                                            {aux[1].x / width, aux[1].y / height}, width, height,
                                            options_.roi_scale);
-  tracked_roi_ = result.next_roi;
+  const NormalizedRect& next = *result.next_roi;
+  if (std::isfinite(next.x_center) && std::isfinite(next.y_center) && std::isfinite(next.rotation) &&
+      next.width > 0.0f && next.height > 0.0f && std::isfinite(next.width)) {
+    tracked_roi_ = next;
+  } else {
+    Reset();  // A degenerate region: search the whole image on the next frame.
+  }
   return result;
 }
 

@@ -75,7 +75,9 @@ void ImageToTensor(const cv::Mat& bgr, const RotatedRect& roi,
         sample(x - 0.5f, y - 0.5f, 3, step, out);  // Interior: no clamping needed.
         continue;
       }
-      if (zero_border && (x < 0.0f || x > width || y < 0.0f || y > height)) {
+      // Outside (or not a number, from a degenerate region: never read memory with it).
+      if (!std::isfinite(x) || !std::isfinite(y) ||
+          (zero_border && (x < 0.0f || x > width || y < 0.0f || y > height))) {
         out[0] = out[1] = out[2] = beta;
         continue;
       }

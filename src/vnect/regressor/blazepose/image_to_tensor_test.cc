@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -108,6 +109,14 @@ TEST(ImageToTensor, RotationTurnsTheRegionsUpTowardsPlusX) {
       EXPECT_NEAR(tensor[(y * 3 + x) * 3 + 2], rotated.at<cv::Vec3b>(y, x)[0], 1e-3) << x << "," << y;
     }
   }
+}
+
+TEST(ImageToTensor, NonFiniteRegionGivesTheRangeMinimumNotARead) {
+  const cv::Mat image = CodedImage();
+  std::vector<float> tensor(2 * 2 * 3, 7.0f);
+  ImageToTensor(image, RotatedRect{NAN, 1.0f, 2.0f, 2.0f, 0.0f},
+                Bytes(2, 2, BorderMode::kReplicate), tensor.data());
+  for (float v : tensor) EXPECT_EQ(v, 0.0f);
 }
 
 }  // namespace

@@ -31,6 +31,9 @@ void RefineLandmarksFromHeatmap(std::span<const float> heatmap, int heatmap_heig
   const int offset = (kernel_size - 1) / 2;
   for (int c = 0; c < channels; ++c) {
     Landmark& landmark = (*landmarks)[c];
+    // Far outside the crop (or NaN) MediaPipe leaves the landmark as it is; checked before the
+    // conversion to int, which would be undefined for such values.
+    if (!(std::abs(landmark.x) < 2.0f && std::abs(landmark.y) < 2.0f)) continue;
     const int center_col = static_cast<int>(landmark.x * heatmap_width);
     const int center_row = static_cast<int>(landmark.y * heatmap_height);
     // MediaPipe tests the column twice and the row only from below; a row past the bottom gives

@@ -58,6 +58,12 @@ TEST(RefineLandmarksFromHeatmap, LeavesLandmarksLeftOfOrAboveTheCropAlone) {
   RefineLandmarksFromHeatmap(hm.logits, 64, 64, 7, 0.5f, &landmarks);
   EXPECT_FLOAT_EQ(landmarks[0].x, -0.02f);
   EXPECT_FLOAT_EQ(landmarks[1].y, -0.5f);
+  // Not-a-number and absurd values pass through untouched (no undefined int conversion).
+  landmarks[0] = {NAN, 0.5f, 0, 1, 1};
+  landmarks[1] = {1e30f, 0.5f, 0, 1, 1};
+  RefineLandmarksFromHeatmap(hm.logits, 64, 64, 7, 0.5f, &landmarks);
+  EXPECT_TRUE(std::isnan(landmarks[0].x));
+  EXPECT_FLOAT_EQ(landmarks[1].x, 1e30f);
 }
 
 TEST(ProjectLandmarksToImage, RotatesAndScalesAboutTheRegionCentre) {
