@@ -20,10 +20,11 @@ if(VNECT_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "VNECT_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # The reader's sources compiled with libFuzzer and AddressSanitizer instrumentation.
+  # The engine's sources compiled with libFuzzer and AddressSanitizer instrumentation.
   add_executable(tflite_reader_fuzzer tflite_reader_fuzzer.cc flatbuffer_reader.cc graph.cc
-                                      tflite_reader.cc)
-  target_link_libraries(tflite_reader_fuzzer PRIVATE vnect_core)
+                                      tflite_reader.cc reference_ops.cc reference_executor.cc
+                                      xnnpack_executor.cc)
+  target_link_libraries(tflite_reader_fuzzer PRIVATE vnect_core vnect_xnnpack)
   target_compile_options(tflite_reader_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address)
   target_link_options(tflite_reader_fuzzer PRIVATE -fsanitize=fuzzer,address)
   add_executable(tflite_fuzz_seed tflite_fuzz_seed.cc)

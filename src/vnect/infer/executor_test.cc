@@ -294,6 +294,18 @@ TEST(ConcatenationOp, RunsOnHostBetweenXnnpackSubgraphs) {
   EXPECT_LE(WorstDifference(b, /*num_threads=*/2), kAccumulateTolerance);
 }
 
+TEST(XnnpackExecutor, RunsAGraphWithAnUnusedOpOutput) {
+  // A valid graph may compute a tensor nobody reads; XNNPACK must still get memory for it.
+  GraphBuilder b;
+  const int x = b.Input({1, 8});
+  const int dead = b.Intermediate({1, 8});
+  const int y = b.Intermediate({1, 8});
+  b.AddOp(OpType::kLogistic, {x}, dead);
+  b.AddOp(OpType::kAdd, {x, x}, y);
+  b.Output(y);
+  EXPECT_LE(WorstDifference(b), 1e-6f);
+}
+
 TEST(ValidateGraph, RejectsWrongOutputShapeNamingTheOp) {
   GraphBuilder b;
   const int x = b.Input({1, 8, 8, 3});

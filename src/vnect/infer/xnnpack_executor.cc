@@ -86,9 +86,17 @@ Status XnnpackExecutor::Build(int num_threads) {
     if (host || i == 0 || RunsOnHost(graph_.ops[i - 1].type)) ++current;
     segment[i] = current;
   }
-  // A tensor lives in host memory if it is a graph input/output or crosses a segment boundary.
+  // A tensor lives in host memory if it is a graph input/output, crosses a segment boundary, or is
+  // never used: XNNPACK gives an unused internal value no memory and then asserts when it sets up
+  // the op that writes it (found by the fuzzer).
   std::vector<int> producer(graph_.tensors.size(), -1);
   std::vector<bool> needs_host(graph_.tensors.size(), false);
+  std::vector<bool> consumed(graph_.tensors.size(), false);
+  for (const Op& op : graph_.ops) {
+    for (int t : op.inputs) {
+      if (t >= 0) consumed[t] = true;
+    }
+  }
   for (int t : graph_.inputs) needs_host[t] = true;
   for (int t : graph_.outputs) needs_host[t] = true;
   for (size_t i = 0; i < num_ops; ++i) {
@@ -99,7 +107,7 @@ Status XnnpackExecutor::Build(int num_threads) {
     }
     for (int t : op.outputs) {
       producer[t] = segment[i];
-      if (RunsOnHost(op.type)) needs_host[t] = true;
+      if (RunsOnHost(op.type) || !consumed[t]) needs_host[t] = true;
     }
   }
   for (size_t t = 0; t < graph_.tensors.size(); ++t) {
