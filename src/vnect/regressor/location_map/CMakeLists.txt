@@ -1,8 +1,15 @@
-# VNect location-map networks (paper §4.1): Caffe and ONNX through OpenCV's dnn.
+# VNect location-map networks (paper §4.1): Caffe and ONNX through OpenCV's dnn, TFLite through
+# the project's engine (vnect_infer) where this build has it.
 set(location_map_sources
   model_description.cc location_map_network.cc opencv_network.cc heatmap_readout.cc
-  location_map_regressor.cc tflite_network_unavailable.cc)
+  location_map_regressor.cc)
 set(location_map_deps vnect_regressor vnect_tracking opencv_core opencv_imgproc opencv_dnn)
+if(TARGET vnect_infer)
+  list(APPEND location_map_sources tflite_network.cc)
+  list(APPEND location_map_deps vnect_infer)
+else()
+  list(APPEND location_map_sources tflite_network_unavailable.cc)
+endif()
 vnect_module(location_map
   SOURCES ${location_map_sources}
   PUBLIC_DEPS ${location_map_deps}
@@ -42,6 +49,10 @@ vnect_test(location_map_test
   SOURCES model_description_test.cc heatmap_readout_test.cc location_map_network_test.cc
           location_map_regressor_test.cc moving_target_test.cc testing/blob_frames.cc testing/bvh_clip.cc
   DEPS vnect_location_map opencv_imgcodecs nlohmann_json::nlohmann_json)
+if(TARGET location_map_test AND TARGET vnect_infer_testing)
+  target_sources(location_map_test PRIVATE tflite_network_test.cc)
+  target_link_libraries(location_map_test PRIVATE vnect_infer_testing)
+endif()
 if(TARGET location_map_test)
   add_dependencies(location_map_test location_map_fixtures)
   target_compile_definitions(location_map_test PRIVATE LOCATION_MAP_FIXTURE_DIR="${fixture_dir}")

@@ -38,6 +38,9 @@ class LocationMapNetwork {
   // `input`: input_height × input_width CV_32FC3, already in the network's channel order and
   // normalisation. Fills `maps` (reusing its buffers).
   virtual Status Run(const cv::Mat& input, LocationMaps* maps) = 0;
+  // False when only the description's input size works (TFLite): the regressor then keeps every
+  // input at that size (full-frame search padded into it, scales above 1 cropping the region).
+  virtual bool accepts_any_input_size() const { return true; }
 };
 
 // Loads the network a description names: Caffe and ONNX through OpenCV's dnn module, TFLite

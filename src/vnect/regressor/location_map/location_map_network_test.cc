@@ -160,15 +160,5 @@ TEST(LocationMapNetwork, CorruptFilesAreDataLoss) {
   EXPECT_EQ(caffe.code(), StatusCode::kDataLoss);
 }
 
-TEST(LocationMapNetwork, TfliteWithoutTheEngineIsUnimplemented) {
-  const std::string path = FixturePath("some.tflite");
-  std::ofstream(path) << "x";
-  const Status s = LoadStatus(Variant("planted_onnx.json", "tflite.json", [](nlohmann::json& j) {
-    j["format"] = "tflite";
-    j["weights"] = "some.tflite";
-  }));
-  EXPECT_EQ(s.code(), StatusCode::kUnimplemented);
-}
-
 }  // namespace
 }  // namespace vnect::location_map

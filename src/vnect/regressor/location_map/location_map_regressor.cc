@@ -39,8 +39,9 @@ CropTransform MakeTransform(const BoundingBox& region, double scale, cv::Size ba
 
 // At scales above 1 the canvas grows (rounded up to the stride) so that nothing of the region is
 // cut off; at or below 1 it stays `base` and the region shrinks into it, padded (§4.1's scale 0.7).
-cv::Size CanvasSize(cv::Size base, double scale, int stride) {
-  if (scale <= 1.0) return base;
+// A network with a fixed input size always gets `base`.
+cv::Size CanvasSize(cv::Size base, double scale, int stride, bool any_size) {
+  if (scale <= 1.0 || !any_size) return base;
   auto grow = [&](int n) { return int(std::ceil(n * scale / stride)) * stride; };
   return {grow(base.width), grow(base.height)};
 }
@@ -100,7 +101,7 @@ StatusOr<RegionEstimate> LocationMapRegressor::Estimate(const cv::Mat& bgr_image
   average_.Allocate(J, ref_cells.height, ref_cells.width);
   for (cv::Mat& p : average_.planes) p.setTo(0);
   for (const double scale : scales) {
-    const cv::Size canvas = CanvasSize(base, scale, d.stride);
+    const cv::Size canvas = CanvasSize(base, scale, d.stride, network_->accepts_any_input_size());
     CropTransform t = MakeTransform(region, scale, base, canvas);
     const CropTransform to_canvas = t;
     // Strong downscaling with bilinear sampling aliases; area-average the frame first.
@@ -173,20 +174,20 @@ StatusOr<PoseEstimate> LocationMapRegressor::Process(const cv::Mat& bgr_image, i
   const int in_w = description_.input_width, in_h = description_.input_height;
   BoundingBox region;
   cv::Size base(in_w, in_h);
-  if (searching) {
+  if (!searching) {
+    region = *tracker_.box();
+  } else {
     // The fully-convolutional network takes the whole frame (§4.1): an input of the frame's
-    // aspect with the network's input height (or width, for portrait frames).
+    // aspect with the network's input height (or width, for portrait frames); a network of fixed
+    // input size gets the frame padded into that size.
     region = {0, 0, double(bgr_image.cols), double(bgr_image.rows)};
-    auto to_stride = [&](double n) {
-      return std::max(description_.stride, int(std::lround(n / description_.stride)) * description_.stride);
-    };
-    if (bgr_image.cols * in_h >= bgr_image.rows * in_w) {
+    const int stride = description_.stride;
+    auto to_stride = [&](double n) { return std::max(stride, int(std::lround(n / stride)) * stride); };
+    if (network_->accepts_any_input_size() && bgr_image.cols * in_h >= bgr_image.rows * in_w) {
       base = {to_stride(double(in_h) * bgr_image.cols / bgr_image.rows), in_h};
-    } else {
+    } else if (network_->accepts_any_input_size()) {
       base = {in_w, to_stride(double(in_w) * bgr_image.rows / bgr_image.cols)};
     }
-  } else {
-    region = *tracker_.box();
   }
   region = tracking::RegionAround(region, double(base.width) / base.height);
   VNECT_ASSIGN_OR_RETURN(
