@@ -50,13 +50,14 @@ void BM_RunSharedVideo(benchmark::State& state, const std::string& model, bool o
   fs::remove_all(dir);
 }
 
-// Argument: inference threads. The last iteration's run gives the counters.
+// Argument: inference threads (the pipeline's own threads come on top: decode and output). The
+// last iteration's run gives the counters.
 BENCHMARK_CAPTURE(BM_RunSharedVideo, lite, std::string("lite"), false)
     ->Arg(1)->Arg(2)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_RunSharedVideo, full, std::string("full"), false)
     ->Arg(1)->Arg(2)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_RunSharedVideo, full_overlay, std::string("full"), true)
-    ->Arg(2)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace vnect

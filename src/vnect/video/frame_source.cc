@@ -91,12 +91,10 @@ class CaptureSource : public FrameSource {
  protected:
   StatusOr<bool> Decode(cv::Mat& bgr, std::optional<int64_t>& source_timestamp_us) override {
     cv::Mat image;
-    if (!capture_.read(image) || image.empty()) {
-      if (live()) {
-        return UnavailableError("'" + description_ + "' stopped delivering frames");
-      }
-      return false;
-    }
+    // The end of a file; for a camera or stream, the device or server stopped (unplugged, the
+    // sender quit): the run ends normally with what it has (Prime() reports a source that never
+    // delivers a frame).
+    if (!capture_.read(image) || image.empty()) return false;
     if (live()) {
       // Cameras and streams: the time the frame arrived, on the steady clock.
       if (!clock_origin_us_) clock_origin_us_ = SteadyMicros();
@@ -110,13 +108,7 @@ class CaptureSource : public FrameSource {
     return true;
   }
 
-  StatusOr<bool> Skip() override {
-    if (!capture_.grab()) {
-      if (live()) return UnavailableError("'" + description_ + "' stopped delivering frames");
-      return false;
-    }
-    return true;
-  }
+  StatusOr<bool> Skip() override { return capture_.grab(); }
 
  private:
   cv::VideoCapture capture_;

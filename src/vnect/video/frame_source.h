@@ -46,8 +46,8 @@ class FrameSource {
  public:
   virtual ~FrameSource() = default;
 
-  // The next frame, std::nullopt at the end of the stream (or after max_frames), or an error
-  // (a camera unplugged, an image of a sequence that does not decode).
+  // The next frame, std::nullopt at the end of the stream (after max_frames, or when a camera or
+  // stream stops delivering), or an error (an image of a sequence that does not decode).
   StatusOr<std::optional<Frame>> Next();
 
   // Live sources (cameras, URLs) produce frames on their own clock: a consumer that falls
