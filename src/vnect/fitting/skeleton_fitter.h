@@ -47,8 +47,9 @@ struct SkeletonFitterOptions {
   // scale are unaffected. 0 = plain L2. px, mm; >= 0.
   double projection_robust_scale_px = 10.0;
   double ik_robust_scale_mm = 100.0;
-  // Levenberg–Marquardt iterations per frame; > 0. Warm-started frames converge in a few.
-  int max_iterations = 10;
+  // Levenberg–Marquardt iterations per frame; > 0. Warm-started frames converge in a few; on the
+  // shared clips 5 and 10 give the same accuracy (docs/fitting.md) and 5 halves the time.
+  int max_iterations = 5;
   // Relative cost decrease below which a solve stops (Ceres' function_tolerance); > 0.
   double function_tolerance = 1e-7;
   // Tracking-failure detection: a warm-started solve whose mean re-projection error over the

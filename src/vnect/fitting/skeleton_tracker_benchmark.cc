@@ -41,7 +41,7 @@ void BM_SkeletonTrackerProcess(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SkeletonTrackerProcess)->Arg(10)->Arg(5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkeletonTrackerProcess)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 // The raw per-frame baseline (`vnect fit --raw`): the closed-form root only.
 void BM_RawBaseline(benchmark::State& state) {
