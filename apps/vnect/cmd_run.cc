@@ -12,6 +12,7 @@
 
 #include "command_registry.h"
 #include "vnect/pipeline/run_job.h"
+#include "vnect/stream/vmc_sender.h"
 
 namespace vnect::app {
 namespace {
@@ -95,6 +96,17 @@ int RunRun(int argc, char** argv) {
   app.add_option("--overlay", options.outputs.overlay_path,
                  "write a video with the 2D skeleton and a 3D view here (.mp4, .avi, .mkv)");
   app.add_flag("--display", options.outputs.display, "show the overlay live in a window");
+  std::string vmc_address;
+  app.add_option("--vmc", vmc_address,
+                 "stream to a VMC receiver (VSeeFace, VMagicMirror, EVMC4U...) at [HOST:]PORT, "
+                 "e.g. 39539 or 127.0.0.1:39539");
+  int websocket_port = -1;
+  app.add_option("--websocket", websocket_port,
+                 "serve pose lines to WebSocket clients on this port (tools/web/viewer.html)");
+  std::string websocket_host = "127.0.0.1";
+  app.add_option("--websocket-host", websocket_host,
+                 "address the WebSocket server listens on (0.0.0.0 for every interface)")
+      ->capture_default_str();
   app.add_option("--start", options.source.start_frame, "skip this many frames first")
       ->capture_default_str();
   app.add_option("--max-frames", options.source.max_frames, "stop after this many frames (-1: all)")
@@ -110,6 +122,17 @@ int RunRun(int argc, char** argv) {
     return app.exit(e);
   }
 
+  if (!vmc_address.empty()) {
+    auto vmc = ParseVmcAddress(vmc_address);
+    if (!vmc.ok()) {
+      std::fprintf(stderr, "vnect run: %s\n", vmc.status().ToString().c_str());
+      return 2;
+    }
+    options.outputs.vmc = *vmc;
+  }
+  if (websocket_port >= 0) {
+    options.outputs.websocket = WebSocketServerOptions{.host = websocket_host, .port = websocket_port};
+  }
   auto job = RunJob::Create(options);
   if (!job.ok()) {
     std::fprintf(stderr, "vnect run: %s\n", job.status().ToString().c_str());

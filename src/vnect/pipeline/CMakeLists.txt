@@ -2,7 +2,7 @@
 vnect_module(pipeline
   SOURCES latency_stats.cc pipeline.cc regressor_factory.cc run_job.cc run_outputs.cc
   PUBLIC_DEPS vnect_core vnect_video vnect_regressor vnect_io vnect_fitting vnect_geometry
-              vnect_blazepose vnect_location_map Threads::Threads
+              vnect_blazepose vnect_location_map vnect_stream Threads::Threads
   PRIVATE_DEPS opencv_highgui)
 target_compile_definitions(vnect_pipeline PRIVATE VNECT_DEFAULT_MODEL_DIR="${VNECT_MODEL_DIR}")
 

@@ -57,7 +57,9 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   }
   const cv::Matx33d camera_matrix(camera->fx(), 0, camera->cx(), 0, camera->fy(), camera->cy(), 0,
                                   0, 1);
-  VNECT_ASSIGN_OR_RETURN(job->outputs_, RunOutputs::Open(options.outputs, job->source_->fps(),
+  RunOutputsOptions outputs_options = options.outputs;
+  outputs_options.person_height_mm = options.person_height_mm;
+  VNECT_ASSIGN_OR_RETURN(job->outputs_, RunOutputs::Open(outputs_options, job->source_->fps(),
                                                          size, camera_matrix));
   if (!options.bvh_path.empty()) {
     VNECT_ASSIGN_OR_RETURN(AtomicOutputFile bvh, AtomicOutputFile::Open(options.bvh_path));

@@ -42,7 +42,7 @@ struct RunJobOptions {
   Status Validate() const;
   bool HasOutput() const {
     return !outputs.json_path.empty() || !outputs.overlay_path.empty() || outputs.display ||
-           !bvh_path.empty();
+           !bvh_path.empty() || outputs.vmc.has_value() || outputs.websocket.has_value();
   }
 };
 

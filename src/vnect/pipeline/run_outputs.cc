@@ -26,6 +26,8 @@ Status CheckNotAFolder(const std::string& path, const char* flag) {
 Status RunOutputsOptions::Validate() const {
   if (!json_path.empty()) VNECT_RETURN_IF_ERROR(CheckNotAFolder(json_path, "--json"));
   if (!overlay_path.empty()) VNECT_RETURN_IF_ERROR(CheckNotAFolder(overlay_path, "--overlay"));
+  if (vmc) VNECT_RETURN_IF_ERROR(vmc->Validate());
+  if (websocket) VNECT_RETURN_IF_ERROR(websocket->Validate());
   return overlay.Validate();
 }
 
@@ -56,6 +58,13 @@ StatusOr<std::unique_ptr<RunOutputs>> RunOutputs::Open(const RunOutputsOptions& 
     VNECT_ASSIGN_OR_RETURN(outputs->overlay_,
                            VideoFileWriter::Open(options.overlay_path, fps, frame_size));
   }
+  if (options.vmc) {
+    VNECT_ASSIGN_OR_RETURN(const Skeleton skeleton, Skeleton::Default(options.person_height_mm));
+    VNECT_ASSIGN_OR_RETURN(outputs->vmc_, VmcSender::Create(*options.vmc, skeleton));
+  }
+  if (options.websocket) {
+    VNECT_ASSIGN_OR_RETURN(outputs->websocket_, WebSocketServer::Create(*options.websocket));
+  }
   return outputs;
 }
 
@@ -65,6 +74,8 @@ RunOutputs::~RunOutputs() {
 
 Status RunOutputs::Write(const FrameResult& result) {
   if (json_) WritePoseLine(result.pose, json_->stream());
+  if (vmc_) vmc_->Send(result.pose);
+  if (websocket_) websocket_->Broadcast(result.pose);
   if (overlay_ || options_.display) {
     cv::Mat picture = DrawOverlay(result.frame.bgr, result.pose, camera_matrix_, options_.overlay);
     if (overlay_) VNECT_RETURN_IF_ERROR(overlay_->Write(picture));

@@ -9,6 +9,9 @@
 #include "vnect/core/status.h"
 #include "vnect/io/atomic_output_file.h"
 #include "vnect/pipeline/pipeline.h"
+#include "vnect/skeleton/skeleton.h"
+#include "vnect/stream/vmc_sender.h"
+#include "vnect/stream/websocket_server.h"
 #include "vnect/video/overlay.h"
 #include "vnect/video/video_writer.h"
 
@@ -24,6 +27,13 @@ struct RunOutputsOptions {
   // Window title for `display`.
   std::string window_title = "vnect";
   OverlayOptions overlay;
+  // Stream every pose to a VMC receiver (OSC over UDP); unset = none.
+  std::optional<VmcSenderOptions> vmc;
+  // Serve every pose line to WebSocket clients; unset = none.
+  std::optional<WebSocketServerOptions> websocket;
+  // Height of the person, mm: the VMC stream's rest hip height and bone offsets come from the
+  // default skeleton of this height.
+  double person_height_mm = Skeleton::kDefaultPersonHeightMm;
 
   Status Validate() const;
 };
@@ -59,6 +69,8 @@ class RunOutputs {
   cv::Matx33d camera_matrix_;
   std::optional<AtomicOutputFile> json_;
   std::unique_ptr<VideoFileWriter> overlay_;
+  std::unique_ptr<VmcSender> vmc_;
+  std::unique_ptr<WebSocketServer> websocket_;
   bool window_open_ = false;
   bool quit_requested_ = false;
 };

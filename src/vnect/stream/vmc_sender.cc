@@ -51,6 +51,21 @@ Status VmcSenderOptions::Validate() const {
   return OkStatus();
 }
 
+StatusOr<VmcSenderOptions> ParseVmcAddress(const std::string& address) {
+  VmcSenderOptions options;
+  const size_t colon = address.rfind(':');
+  const std::string port = colon == std::string::npos ? address : address.substr(colon + 1);
+  if (colon != std::string::npos) options.host = address.substr(0, colon);
+  const bool digits = !port.empty() && port.size() <= 5 &&
+                      port.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) {
+    return InvalidArgumentError("--vmc '" + address + "': expected [HOST:]PORT, e.g. 39539");
+  }
+  options.port = std::stoi(port);
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  return options;
+}
+
 VmcFrame ToVmcFrame(const SkeletonPose& pose, const Skeleton& skeleton) {
   const double hip_height_m = RestHipHeightMm(skeleton) / 1000.0;
   VmcFrame frame;

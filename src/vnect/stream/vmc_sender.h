@@ -23,6 +23,9 @@ struct VmcSenderOptions {
   Status Validate() const;
 };
 
+// Parses "[HOST:]PORT" (as given on the command line); the host defaults to loopback.
+StatusOr<VmcSenderOptions> ParseVmcAddress(const std::string& address);
+
 // A pose in the VMC protocol's frame (Unity: left-handed, x right, y up, z forward, metres) for a
 // humanoid in T-pose rest whose root stands on the floor under the hips, facing the camera, which
 // sits at the origin looking along −z. Camera space (x right, y down, z forward) maps to it by

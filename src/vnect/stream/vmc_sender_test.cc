@@ -98,6 +98,21 @@ TEST(ToVmcFrame, UnityCompositionReproducesTheFittedJoints) {
   }
 }
 
+TEST(ParseVmcAddress, AcceptsPortOrHostAndPort) {
+  auto port_only = ParseVmcAddress("39540");
+  ASSERT_TRUE(port_only.ok());
+  EXPECT_EQ(port_only->host, "127.0.0.1");
+  EXPECT_EQ(port_only->port, 39540);
+  auto both = ParseVmcAddress("localhost:39539");
+  ASSERT_TRUE(both.ok());
+  EXPECT_EQ(both->host, "localhost");
+  EXPECT_EQ(both->port, 39539);
+  EXPECT_FALSE(ParseVmcAddress("localhost:").ok());
+  EXPECT_FALSE(ParseVmcAddress("localhost:port").ok());
+  EXPECT_FALSE(ParseVmcAddress("70000").ok());
+  EXPECT_FALSE(ParseVmcAddress(":39539").ok());
+}
+
 TEST(VmcSenderOptions, RejectsBadPortsAndHosts) {
   EXPECT_FALSE((VmcSenderOptions{.host = "127.0.0.1", .port = 0}).Validate().ok());
   EXPECT_FALSE((VmcSenderOptions{.host = "", .port = 39539}).Validate().ok());
