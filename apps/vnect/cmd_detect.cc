@@ -1,6 +1,7 @@
-// `vnect detect --image IMG [--model lite|full|heavy] [--json out.json] [--draw out.png]`: runs
-// the BlazePose GHUM regressor on one photo (detector every time, as MediaPipe's static mode) and
-// writes the 21 joints and the 33 landmarks (docs/blazepose.md has the JSON format).
+// `vnect detect --image IMG [--model lite|full|heavy|vnect:DESC.json] [--json out.json]
+// [--draw out.png]`: runs the BlazePose GHUM regressor on one photo (detector every time, as
+// MediaPipe's static mode) and writes the 21 joints and the 33 landmarks (docs/blazepose.md has the
+// JSON format); with a location-map network (docs/location_map.md) the 21 joints and the box.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "vnect/regressor/blazepose/blazepose_drawing.h"
 #include "vnect/regressor/blazepose/blazepose_regressor.h"
 #include "vnect/regressor/blazepose/joint_mapping.h"
+#include "vnect/video/overlay.h"
 
 namespace vnect::app {
 namespace {
@@ -34,27 +36,53 @@ StatusOr<cv::Mat> ReadImage(const std::string& path) {
   return image;
 }
 
-nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult& result,
-                          const PoseEstimate& estimate) {
+// The fields every network gives: image_size, detected, keypoints_2d, joints_3d.
+nlohmann::json JointsJson(const cv::Mat& image, const PoseEstimate& estimate) {
   nlohmann::json j;
   j["image_size"] = {image.cols, image.rows};
-  j["detected"] = result.detected;
+  j["detected"] = estimate.detected;
   nlohmann::json keypoints = nlohmann::json::array(), joints = nlohmann::json::array();
-  nlohmann::json landmarks = nlohmann::json::array(), world = nlohmann::json::array();
-  if (result.detected) {
+  if (estimate.detected) {
     for (int i = 0; i < kNumJoints; ++i) {
       const Keypoint2D& k = estimate.keypoints_2d[i];
       keypoints.push_back({k.px.x(), k.px.y(), k.confidence});
       const Eigen::Vector3d& p = estimate.joints_3d_mm[i];
       joints.push_back({p.x(), p.y(), p.z()});
     }
+  }
+  j["keypoints_2d"] = keypoints;
+  j["joints_3d"] = joints;
+  return j;
+}
+
+Status WriteJson(const nlohmann::json& j, const std::string& json_path) {
+  std::ofstream file(json_path);
+  file << j.dump(1) << "\n";
+  if (!file) return UnavailableError("cannot write '" + json_path + "'");
+  return OkStatus();
+}
+
+Status WriteDrawing(const cv::Mat& drawing, const std::string& draw_path) {
+  bool written = false;
+  try {  // OpenCV reports an unknown extension by throwing.
+    written = cv::imwrite(draw_path, drawing);
+  } catch (const cv::Exception& e) {
+    return InvalidArgumentError("cannot write drawing '" + draw_path + "': " + e.what());
+  }
+  if (!written) return UnavailableError("cannot write drawing '" + draw_path + "'");
+  return OkStatus();
+}
+
+nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult& result,
+                          const PoseEstimate& estimate) {
+  nlohmann::json j = JointsJson(image, estimate);
+  nlohmann::json landmarks = nlohmann::json::array(), world = nlohmann::json::array();
+  if (result.detected) {
     for (const blazepose::Landmark& l : result.landmarks) {
       landmarks.push_back({l.x, l.y, l.z, l.visibility, l.presence});
     }
     for (const blazepose::Landmark& l : result.world_landmarks) world.push_back({l.x, l.y, l.z});
   }
-  j["keypoints_2d"] = keypoints;
-  j["joints_3d"] = joints;
   j["landmarks"] = landmarks;
   j["world_landmarks"] = world;
   return j;
@@ -67,24 +95,14 @@ Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& opt
   VNECT_ASSIGN_OR_RETURN(const blazepose::BlazePoseResult result,
                          regressor->ProcessFrame(image, /*timestamp_us=*/0));
   PoseEstimate estimate;
+  estimate.detected = result.detected;
   if (result.detected) {
     blazepose::LandmarksToJoints(result.landmarks, result.world_landmarks, &estimate.keypoints_2d,
                                  &estimate.joints_3d_mm);
   }
-  if (!json_path.empty()) {
-    std::ofstream file(json_path);
-    file << ResultJson(image, result, estimate).dump(1) << "\n";
-    if (!file) return UnavailableError("cannot write '" + json_path + "'");
-  }
+  if (!json_path.empty()) VNECT_RETURN_IF_ERROR(WriteJson(ResultJson(image, result, estimate), json_path));
   if (!draw_path.empty()) {
-    const cv::Mat drawing = blazepose::DrawBlazePose(image, result, estimate);
-    bool written = false;
-    try {  // OpenCV reports an unknown extension by throwing.
-      written = cv::imwrite(draw_path, drawing);
-    } catch (const cv::Exception& e) {
-      return InvalidArgumentError("cannot write drawing '" + draw_path + "': " + e.what());
-    }
-    if (!written) return UnavailableError("cannot write drawing '" + draw_path + "'");
+    VNECT_RETURN_IF_ERROR(WriteDrawing(blazepose::DrawBlazePose(image, result, estimate), draw_path));
   }
   if (result.detected) {
     std::printf("%s: person found (detector score %.3f, pose presence %.3f), %dx%d\n",
@@ -96,6 +114,38 @@ Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& opt
   return OkStatus();
 }
 
+// A location-map network (`--model vnect:DESC.json`): the 21 joints and the region it looked at,
+// drawn like `vnect run`'s overlay (2D skeleton and a small view of the root-relative 3D).
+Status RunLocationMap(const std::string& image_path, const std::string& spec,
+                      const RegressorFactoryOptions& factory_options, const std::string& json_path,
+                      const std::string& draw_path) {
+  VNECT_ASSIGN_OR_RETURN(const cv::Mat image, ReadImage(image_path));
+  VNECT_ASSIGN_OR_RETURN(auto regressor, CreatePoseRegressor(spec, factory_options));
+  VNECT_ASSIGN_OR_RETURN(const PoseEstimate estimate, regressor->Process(image, /*timestamp_us=*/0));
+  if (!json_path.empty()) {
+    nlohmann::json j = JointsJson(image, estimate);
+    if (estimate.detected) {
+      j["box"] = {estimate.box.x_min, estimate.box.y_min, estimate.box.x_max, estimate.box.y_max};
+    }
+    VNECT_RETURN_IF_ERROR(WriteJson(j, json_path));
+  }
+  if (!draw_path.empty()) {
+    SkeletonPose pose;
+    if (estimate.detected) {
+      pose.state = TrackingState::kDetected;
+      pose.keypoints_2d = estimate.keypoints_2d;
+      pose.box = estimate.box;
+      pose.joints_3d_mm = estimate.joints_3d_mm;
+    }
+    VNECT_RETURN_IF_ERROR(
+        WriteDrawing(DrawOverlay(image, pose, std::nullopt, OverlayOptions{}), draw_path));
+  }
+  std::printf("%s: %s (%s), %dx%d\n", image_path.c_str(),
+              estimate.detected ? "person found" : "no person found", regressor->name().c_str(),
+              image.cols, image.rows);
+  return OkStatus();
+}
+
 int RunDetect(int argc, char** argv) {
   CLI::App app("Find one person in a photo with BlazePose GHUM: 21 joints (2D px + 3D mm) and "
                "MediaPipe's 33 landmarks.");
@@ -104,8 +154,9 @@ int RunDetect(int argc, char** argv) {
   options.model_dir = DefaultModelDir();
   options.tracking = false;
   app.add_option("--image", image_path, "photo to read (anything OpenCV decodes)")->required();
-  app.add_option("--model", model_name, "landmark network: lite, full or heavy")
-      ->check(CLI::IsMember({"lite", "full", "heavy"}))
+  app.add_option("--model", model_name,
+                 "BlazePose landmark network (lite, full, heavy) or vnect:DESC.json (a location-map "
+                 "network's description)")
       ->capture_default_str();
   app.add_option("--json", json_path, "write the result here as JSON");
   app.add_option("--draw", draw_path, "write the photo with the landmarks drawn here (.png, .jpg)");
@@ -115,9 +166,19 @@ int RunDetect(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--threads", options.num_threads, "inference threads")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  options.model = *blazepose::LandmarkModelFromName(model_name);
 
-  const Status status = Run(image_path, options, json_path, draw_path);
+  Status status;
+  if (model_name.rfind("vnect:", 0) == 0) {
+    const RegressorFactoryOptions factory_options{.model_dir = options.model_dir,
+                                                  .num_threads = options.num_threads};
+    status = RunLocationMap(image_path, model_name, factory_options, json_path, draw_path);
+  } else if (auto model = blazepose::LandmarkModelFromName(model_name); model.has_value()) {
+    options.model = *model;
+    status = Run(image_path, options, json_path, draw_path);
+  } else {
+    status = InvalidArgumentError("--model '" + model_name +
+                                  "': expected lite, full, heavy or vnect:DESC.json");
+  }
   if (!status.ok()) {
     std::fprintf(stderr, "vnect detect: %s\n", status.ToString().c_str());
     return 1;
@@ -127,7 +188,7 @@ int RunDetect(int argc, char** argv) {
 
 }  // namespace
 
-VNECT_REGISTER_COMMAND("detect", "find one person's joints and landmarks in a photo (BlazePose)",
+VNECT_REGISTER_COMMAND("detect", "find one person's joints (and BlazePose's landmarks) in a photo",
                        RunDetect);
 
 }  // namespace vnect::app
