@@ -1,5 +1,6 @@
 #include "vnect/fitting/cost_terms.h"
 
+
 #include <cmath>
 
 namespace vnect::fitting {
@@ -51,17 +52,23 @@ bool SmoothnessCost::Evaluate(double const* const* parameters, double* residuals
   const double s = active ? std::sqrt(weight_) : 0.0;
   const Joints3D& p = model_->Positions(x);
   const double rho = temporal_->dt_ratio;
+  // Root-relative positions: the root's own motion is left to the tracker's RootFilter.
+  const Eigen::Vector3d root = p[kRootJoint];
+  const Eigen::Vector3d& previous_root = temporal_->previous_mm[kRootJoint];
+  const Eigen::Vector3d& before_previous_root = temporal_->before_previous_mm[kRootJoint];
   for (int j = 0; j < kNumJoints; ++j) {
+    const Eigen::Vector3d relative = p[j] - root;
+    const Eigen::Vector3d previous = temporal_->previous_mm[j] - previous_root;
+    const Eigen::Vector3d before_previous = temporal_->before_previous_mm[j] - before_previous_root;
     const Eigen::Vector3d predicted =
-        active ? Eigen::Vector3d(temporal_->previous_mm[j] +
-                                 rho * (temporal_->previous_mm[j] - temporal_->before_previous_mm[j]))
-               : p[j];
-    Eigen::Map<Eigen::Vector3d>(residuals + 3 * j) = s * (p[j] - predicted);
+        active ? Eigen::Vector3d(previous + rho * (previous - before_previous)) : relative;
+    Eigen::Map<Eigen::Vector3d>(residuals + 3 * j) = s * (relative - predicted);
   }
   if (jacobians != nullptr && jacobians[0] != nullptr) {
     RowJacobian jac(jacobians[0], 3 * kNumJoints, kNumPoseParams);
     if (active) {
       jac = s * model_->Jacobian(x);
+      jac.leftCols<3>().setZero();  // d(P^G_j − d)/dd = 0.
     } else {
       jac.setZero();
     }

@@ -76,9 +76,13 @@ class ProjectionCost final : public ceres::SizedCostFunction<2, kNumPoseParams> 
   double weight_;
 };
 
-// E_smooth = Σ_j ‖P^G_j,t − P^G_j,t−1 − ρ (P^G_j,t−1 − P^G_j,t−2)‖² (mm²): the acceleration, as
-// the deviation from constant-velocity motion (ρ = Δt_t / Δt_t−1 handles missing frames).
-// Zero until two previous frames exist.
+// E_smooth = Σ_j ‖Q_j,t − Q_j,t−1 − ρ (Q_j,t−1 − Q_j,t−2)‖² (mm²) with Q_j = P^G_j − d the
+// root-relative positions: the acceleration, as the deviation from constant-velocity motion
+// (ρ = Δt_t / Δt_t−1 handles missing frames). Zero until two previous frames exist. The paper
+// puts it on P^G; on the root's depth, which the image constrains only weakly, that recursive
+// prior is a barely damped second-order system that overshoots and trails a person who speeds up
+// towards the camera by up to a metre (docs/fitting.md), so the root's motion is smoothed by the
+// tracker's constant-velocity RootFilter instead, with a gain set by its measurement noise.
 class SmoothnessCost final : public ceres::SizedCostFunction<3 * kNumJoints, kNumPoseParams> {
  public:
   SmoothnessCost(PoseModel* model, const TemporalTarget* temporal, double weight)

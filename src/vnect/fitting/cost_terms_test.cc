@@ -88,21 +88,30 @@ TEST_F(CostTermsTest, ProjectionIsZeroAtTheKeypointsAndSeesTheRoot) {
   EXPECT_FALSE(proj.Evaluate(parameters, r.data(), nullptr));
 }
 
-TEST_F(CostTermsTest, SmoothnessPenalisesDeviationFromConstantVelocity) {
+TEST_F(CostTermsTest, SmoothnessPenalisesRootRelativeDeviationFromConstantVelocity) {
   TemporalTarget temporal;
   SmoothnessCost smooth(&model_, &temporal, 0.07);
   EXPECT_EQ(Cost(smooth, x_), 0.0);  // Inactive without history.
   const Joints3D p = model_.Positions(x_.data());
   temporal.has_previous = temporal.has_before_previous = true;
+  // The root is still; every other joint moves at a constant (5, 0, 0) mm per frame relative to
+  // it and arrives exactly at p.
   for (int j = 0; j < kNumJoints; ++j) {
-    // Constant velocity of (5, 0, 0) mm per frame arrives exactly at p.
-    temporal.previous_mm[j] = p[j] - Eigen::Vector3d(5, 0, 0);
-    temporal.before_previous_mm[j] = p[j] - Eigen::Vector3d(10, 0, 0);
+    const Eigen::Vector3d step = j == kRootJoint ? Eigen::Vector3d::Zero() : Eigen::Vector3d(5, 0, 0);
+    temporal.previous_mm[j] = p[j] - step;
+    temporal.before_previous_mm[j] = p[j] - 2.0 * step;
   }
   EXPECT_NEAR(Cost(smooth, x_), 0.0, 1e-9);
   // A missed frame (Δt doubled): constant velocity predicts twice the step.
   temporal.dt_ratio = 2.0;
-  EXPECT_NEAR(Cost(smooth, x_), 0.5 * 0.07 * kNumJoints * 25.0, 1e-6);
+  EXPECT_NEAR(Cost(smooth, x_), 0.5 * 0.07 * (kNumJoints - 1) * 25.0, 1e-6);
+  ExpectGradientsMatch(smooth, x_);
+  // The whole body accelerating (the root's motion) costs nothing: that is the RootFilter's job.
+  for (int j = 0; j < kNumJoints; ++j) {
+    temporal.previous_mm[j] = p[j] - Eigen::Vector3d(0, 0, 40);
+    temporal.before_previous_mm[j] = p[j] - Eigen::Vector3d(0, 0, 50);
+  }
+  EXPECT_NEAR(Cost(smooth, x_), 0.0, 1e-9);
   ExpectGradientsMatch(smooth, x_);
 }
 

@@ -23,6 +23,7 @@ Status SkeletonTrackerOptions::Validate() const {
   VNECT_RETURN_IF_ERROR(keypoints_filter.Validate().WithContext("keypoints_filter"));
   VNECT_RETURN_IF_ERROR(local_filter.Validate().WithContext("local_filter"));
   VNECT_RETURN_IF_ERROR(global_filter.Validate().WithContext("global_filter"));
+  VNECT_RETURN_IF_ERROR(root_filter.Validate().WithContext("root_filter"));
   return fitter.Validate();
 }
 
@@ -49,7 +50,8 @@ SkeletonTracker::SkeletonTracker(const SkeletonTrackerOptions& options, const Sk
       camera_(options.camera),
       keypoints_filter_(options.keypoints_filter),
       local_filter_(options.local_filter),
-      global_filter_(options.global_filter) {
+      global_filter_(options.global_filter),
+      root_filter_(options.root_filter) {
   options_.fitter.max_gap_us = options.max_gap_us;
   if (options.calibration_frames > 0) calibrator_.emplace(skeleton);
 }
@@ -58,6 +60,7 @@ void SkeletonTracker::Reset() {
   keypoints_filter_.Reset();
   local_filter_.Reset();
   global_filter_.Reset();
+  root_filter_.Reset();
   if (fitter_ != nullptr) fitter_->Reset();
   has_previous_ = false;
 }
@@ -169,6 +172,7 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
       skeleton_ = calibrated;
       fitter_->SetSkeleton(calibrated);
       global_filter_.Reset();
+      root_filter_.Reset();
     }
   }
 
@@ -191,8 +195,14 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
   }
   last_summary_ = fit->summary;
 
-  // 1-Euro on P^G_t, then back onto the rigid skeleton.
-  const Joints3D filtered = global_filter_.Filter(fit->joints_3d_global_mm, observation.timestamp_us);
+  // 1-Euro on the root-relative P^G_t − d_t and the constant-velocity RootFilter on d_t (the
+  // root's depth is smoothed by a motion model, not by a lagging low-pass), then back onto the
+  // rigid skeleton.
+  Joints3D filtered;
+  for (int j = 0; j < kNumJoints; ++j) filtered[j] = fit->joints_3d_global_mm[j] - fit->root_in_cam;
+  filtered = global_filter_.Filter(filtered, observation.timestamp_us);
+  const Eigen::Vector3d filtered_root = root_filter_.Filter(fit->root_in_cam, observation.timestamp_us);
+  for (int j = 0; j < kNumJoints; ++j) filtered[j] += filtered_root;
   std::array<bool, kNumJoints> all;
   all.fill(true);
   const JointRotations rotations = AlignToPositions(skeleton_, filtered, all, &fit->rotations);

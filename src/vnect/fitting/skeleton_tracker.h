@@ -10,6 +10,7 @@
 #include "vnect/core/status.h"
 #include "vnect/filter/joints_filter.h"
 #include "vnect/filter/one_euro_filter.h"
+#include "vnect/fitting/root_filter.h"
 #include "vnect/fitting/skeleton_fitter.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/skeleton/skeleton.h"
@@ -38,11 +39,14 @@ struct SkeletonTrackerOptions {
   // P^G_t. β depends on the signal's unit, which the paper does not state. K_t is in pixels, β per
   // px/s. The 3D signals are in mm; per mm/s, β = 0.4 lifts the cutoff above 100 Hz at any limb
   // speed (no filtering), per m/s (β/1000 here) the P^L filter lags so much that the fit is worse
-  // than its input. P^G keeps 0.4 per m/s; P^L uses 2 per m/s, tuned on `vnect synth` data
-  // (docs/fitting.md).
+  // than its input. P^G keeps 0.4 per m/s; P^L uses 2 per m/s and f_cmin 2 Hz, tuned on
+  // `vnect synth` data (docs/fitting.md). The P^G filter acts on the root-relative pose only;
+  // the root d goes through root_filter (a constant-velocity Kalman filter) instead, since a
+  // low-pass on the weakly observed depth trails a person walking towards the camera.
   OneEuroOptions keypoints_filter{.min_cutoff_hz = 1.7, .beta = 0.3};
-  OneEuroOptions local_filter{.min_cutoff_hz = 0.8, .beta = 2e-3};
+  OneEuroOptions local_filter{.min_cutoff_hz = 2.0, .beta = 2e-3};
   OneEuroOptions global_filter{.min_cutoff_hz = 20.0, .beta = 0.4e-3};
+  fitting::RootFilterOptions root_filter;
   // A frame with fewer joints of confidence > 0 has no person: it outputs an untracked pose and
   // the next frame with a person re-initialises. >= 2.
   int min_joints = 6;
@@ -55,9 +59,10 @@ struct SkeletonTrackerOptions {
 
 // The whole kinematic back end of paper §4.2, one frame at a time: 1-Euro filters on K_t and P^L_t
 // → retargeting to the skeleton's bone lengths → skeleton fit (LM over θ, d) → 1-Euro filter on
-// P^G_t, whose result is put back on the skeleton (AlignToPositions from the fitted rotations), so
-// the output is always a rigid skeleton whose rotations and root reproduce joints_3d_global_mm
-// exactly and whose bone lengths never change.
+// the root-relative P^G_t − d_t and a constant-velocity Kalman filter (RootFilter) on d_t, whose
+// result is put back on the skeleton (AlignToPositions from the fitted rotations), so the output
+// is always a rigid skeleton whose rotations and root reproduce joints_3d_global_mm exactly and
+// whose bone lengths never change.
 //
 // Handles missing joints (confidence 0: they drop out of the filters and the energy), missing
 // frames (timestamp gaps: the temporal terms account for the longer interval; gaps over
@@ -95,6 +100,7 @@ class SkeletonTracker {
   Keypoints2DFilter keypoints_filter_;
   Joints3DFilter local_filter_;
   Joints3DFilter global_filter_;
+  fitting::RootFilter root_filter_;
   std::optional<SkeletonCalibrator> calibrator_;  // While streaming calibration runs.
   bool has_previous_ = false;
   int64_t previous_timestamp_us_ = 0;
