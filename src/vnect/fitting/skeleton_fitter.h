@@ -32,8 +32,8 @@ struct SkeletonFitterOptions {
   // The temporal weights are tuned on `vnect synth` data (docs/fitting.md): in mm and px the
   // paper's 0.07 and 0.11 damp the root's depth, which the image constrains only weakly (through
   // the person's apparent size), so strongly that the fit lags metres behind a person walking
-  // towards the camera; the 1-Euro filters do the smoothing instead. Set kPaper*Weight to get the
-  // paper's energy.
+  // towards the camera; the 1-Euro filters and the tracker's RootFilter do the smoothing instead.
+  // Set kPaper*Weight to get the paper's energy (E_smooth stays root-relative, cost_terms.h).
   double ik_weight = kPaperIkWeight;
   double projection_weight = kPaperProjectionWeight;
   double smoothness_weight = 0.003;
