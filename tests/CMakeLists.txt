@@ -10,3 +10,12 @@ if(VNECT_BUILD_TESTS)
                    ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR}/tools/js)
   set_tests_properties(bvh_threejs_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# Blender 3.4's BVH importer takes what `vnect fit --bvh` and `vnect run --bvh` write (skipped
+# where blender is not installed: it is not part of scripts/setup.sh, being large).
+if(VNECT_BUILD_TESTS)
+  add_test(NAME bvh_blender_import
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bvh_blender_test.sh $<TARGET_FILE:vnect>
+                   ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(bvh_blender_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
