@@ -18,7 +18,7 @@ vnect_test(run_job_test
 # `vnect run` as a user runs it: bad inputs fail before work; a short run writes every output.
 vnect_test(run_command_test
   SOURCES run_command_test.cc
-  DEPS opencv_videoio)
+  DEPS vnect_core opencv_videoio)
 if(TARGET run_command_test)
   add_dependencies(run_command_test vnect)
 endif()

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include "vnect/core/testing/command_runner.h"
+
 namespace vnect {
 namespace {
 
@@ -20,22 +22,10 @@ namespace fs = std::filesystem;
 const std::string kVnect = std::string(VNECT_BINARY_DIR) + "/apps/vnect/vnect";
 const std::string kVideo = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together.
-};
+using testing::CommandResult;
 
 CommandResult RunVnect(const std::string& args) {
-  std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + kVnect + " run " + args + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return testing::RunCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + kVnect + " run " + args);
 }
 
 fs::path TempDir(const std::string& name) {

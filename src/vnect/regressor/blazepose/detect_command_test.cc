@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "vnect/core/testing/command_runner.h"
 #include "vnect/regressor/blazepose/mediapipe_reference.h"
 
 namespace vnect::blazepose {
@@ -21,22 +22,10 @@ namespace fs = std::filesystem;
 const std::string kVnect = std::string(VNECT_BINARY_DIR) + "/apps/vnect/vnect";
 const std::string kImages = std::string(VNECT_DATA_DIR) + "/images";
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together.
-};
+using vnect::testing::CommandResult;
 
 CommandResult RunDetect(const std::string& args) {
-  const std::string command = kVnect + " detect " + args + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return vnect::testing::RunCommand(kVnect + " detect " + args);
 }
 
 fs::path TempDir(const std::string& name) {
