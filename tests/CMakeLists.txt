@@ -19,3 +19,19 @@ if(VNECT_BUILD_TESTS)
                    ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(bvh_blender_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# The live viewer page in headless Chromium draws what `vnect run --websocket` serves.
+if(VNECT_BUILD_TESTS)
+  add_test(NAME viewer_chromium
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_chromium_test.sh $<TARGET_FILE:vnect>
+                   ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(viewer_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endif()
+
+# `vnect run --display` shows the overlay in a real window (under Xvfb).
+if(VNECT_BUILD_TESTS)
+  add_test(NAME display_xvfb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/display_xvfb_test.sh $<TARGET_FILE:vnect>
+                   ${VNECT_DATA_DIR})
+  set_tests_properties(display_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endif()

@@ -114,6 +114,9 @@ int RunRun(int argc, char** argv) {
   app.add_option("--fps", options.source.fallback_fps,
                  "frame rate of image sequences (and of videos that state none)")
       ->capture_default_str();
+  app.add_flag("--realtime", options.source.realtime,
+               "play a file or image sequence at its frame rate, dropping frames when behind "
+               "(as a camera would), e.g. to replay a recording into --vmc or --websocket");
   bool quiet = false;
   app.add_flag("--quiet", quiet, "no progress line and no summary");
   try {

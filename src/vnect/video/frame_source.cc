@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string_view>
 #include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -83,7 +84,7 @@ class CaptureSource : public FrameSource {
 
   // Frames the container says it holds; -1 when it does not say (cameras, streams).
   int64_t ContainerFrames() {
-    if (live()) return -1;
+    if (captures_live()) return -1;
     double n = capture_.get(cv::CAP_PROP_FRAME_COUNT);
     return std::isfinite(n) && n > 0 ? static_cast<int64_t>(n) : -1;
   }
@@ -95,7 +96,7 @@ class CaptureSource : public FrameSource {
     // sender quit): the run ends normally with what it has (Prime() reports a source that never
     // delivers a frame).
     if (!capture_.read(image) || image.empty()) return false;
-    if (live()) {
+    if (captures_live()) {
       // Cameras and streams: the time the frame arrived, on the steady clock.
       if (!clock_origin_us_) clock_origin_us_ = SteadyMicros();
       source_timestamp_us = SteadyMicros() - *clock_origin_us_;
@@ -308,8 +309,22 @@ StatusOr<std::optional<Frame>> FrameSource::Next() {
   } else {
     VNECT_ASSIGN_OR_RETURN(frame, DecodeFrame());
   }
-  if (frame) ++returned_;
+  if (frame) {
+    ++returned_;
+    if (options_.realtime && !captures_live()) WaitUntilDue(frame->timestamp_us);
+  }
   return frame;
+}
+
+void FrameSource::WaitUntilDue(int64_t timestamp_us) {
+  if (!realtime_origin_us_) {
+    realtime_origin_us_.emplace(SteadyMicros(), timestamp_us);
+    return;
+  }
+  const auto [origin_clock_us, origin_timestamp_us] = *realtime_origin_us_;
+  const int64_t due_us = origin_clock_us + (timestamp_us - origin_timestamp_us);
+  const int64_t wait_us = due_us - SteadyMicros();
+  if (wait_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(wait_us));
 }
 
 StatusOr<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string& input,

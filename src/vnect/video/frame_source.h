@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <opencv2/core.hpp>
 
@@ -35,6 +36,11 @@ struct FrameSourceOptions {
   int64_t max_frames = -1;
   // Frame rate that timestamps image sequences, and videos whose container says none, frames/s.
   double fallback_fps = 30.0;
+  // Plays files and image sequences at their own frame rate (--realtime): Next() waits until each
+  // frame's timestamp has come on the steady clock, and the source counts as live, so a consumer
+  // that falls behind drops frames as with a camera. For replaying a recording into live outputs
+  // (VMC, WebSocket) as if it were filmed now. Cameras and streams are live anyway.
+  bool realtime = false;
 
   Status Validate() const;
 };
@@ -50,9 +56,10 @@ class FrameSource {
   // stream stops delivering), or an error (an image of a sequence that does not decode).
   StatusOr<std::optional<Frame>> Next();
 
-  // Live sources (cameras, URLs) produce frames on their own clock: a consumer that falls
-  // behind must drop frames. Files and image sequences wait for the consumer.
-  bool live() const { return kind_ == InputKind::kCamera || kind_ == InputKind::kStream; }
+  // Live sources (cameras, URLs, and files played with `realtime`) produce frames on their own
+  // clock: a consumer that falls behind must drop frames. Other files and image sequences wait
+  // for the consumer.
+  bool live() const { return captures_live() || options_.realtime; }
   InputKind kind() const { return kind_; }
   cv::Size frame_size() const { return frame_size_; }
   // Frames per second the source states (or the fallback).
@@ -76,6 +83,9 @@ class FrameSource {
   // empty stream or a start past the end fails at open time.
   Status Prime(int64_t source_frames);
 
+  // Cameras and streams: frames arrive on the device's clock and are timestamped on arrival.
+  bool captures_live() const { return kind_ == InputKind::kCamera || kind_ == InputKind::kStream; }
+
   InputKind kind_;
   std::string description_;
   FrameSourceOptions options_;
@@ -92,7 +102,13 @@ class FrameSource {
   int64_t last_timestamp_us_ = -1;
   std::optional<int64_t> first_source_timestamp_us_;
 
+  // For `realtime`: the steady-clock time (µs) at which the first frame was returned, and its
+  // timestamp.
+  std::optional<std::pair<int64_t, int64_t>> realtime_origin_us_;
+
   StatusOr<std::optional<Frame>> DecodeFrame();
+  // For `realtime`: sleeps until the frame with this timestamp is due.
+  void WaitUntilDue(int64_t timestamp_us);
 };
 
 // Opens `input`: a video file, a camera index ("0"), a folder of images, a glob ("dir/*.png"),

@@ -1,5 +1,6 @@
 #include "vnect/video/frame_source.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,29 @@ TEST(FrameSource, StartAndMaxFramesSelectARange) {
   cv::Mat tenth;
   for (int i = 0; i <= 10; ++i) tenth = (**(*from_zero)->Next()).bgr;
   EXPECT_EQ(cv::norm(tenth, frames[0].bgr, cv::NORM_INF), 0.0);
+}
+
+TEST(FrameSource, RealtimePlaysAFileAtItsFrameRateAsALiveSource) {
+  FrameSourceOptions options;
+  options.max_frames = 6;
+  auto paced = OpenFrameSource(kVideo, options);
+  ASSERT_TRUE(paced.ok());
+  EXPECT_FALSE((*paced)->live());
+
+  options.realtime = true;
+  auto source = OpenFrameSource(kVideo, options);
+  ASSERT_TRUE(source.ok()) << source.status().ToString();
+  EXPECT_TRUE((*source)->live());  // A consumer that falls behind now drops frames.
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Frame> frames = ReadAll(**source);
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(frames.size(), 6u);
+  // The file's own timestamps are kept (not arrival times)...
+  EXPECT_NEAR(frames[5].timestamp_us, 200000, 1000);
+  // ...and the sixth frame is not handed out before its time, 5 frame intervals (0.2 s) after
+  // the first. (A lower bound only: a loaded machine can only make it later.)
+  EXPECT_GE(elapsed_s, 0.195);
 }
 
 TEST(FrameSource, StartPastTheEndIsAnError) {

@@ -1,0 +1,68 @@
+// Opens tools/web/viewer.html in headless Chromium against a running `vnect run --websocket PORT`
+// and checks what a user would see: the page connects, receives pose lines, logs no error, and
+// draws an upright, person-sized skeleton.
+// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES   (env CHROMIUM: the browser binary,
+// default /usr/bin/chromium). Exit 0 = all checks hold; 1 = a check failed (the reason on stderr).
+import { chromium } from 'playwright-core';
+import { pathToFileURL } from 'node:url';
+
+const [viewerPath, port, minFramesArg] = process.argv.slice(2);
+if (!viewerPath || !port || !minFramesArg) {
+  console.error('usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES');
+  process.exit(2);
+}
+const minFrames = Number(minFramesArg);
+// The viewer's bone colour (#4cf) and the share of the window's height a standing person of
+// about 1.7 m fills at its scale (2.4 m per window height): about 0.7; 0.4 allows bent poses.
+const BONE_RGB = [0x44, 0xcc, 0xff];
+const MIN_HEIGHT_FRACTION = 0.4;
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  args: ['--no-sandbox', '--allow-file-access-from-files'],
+});
+const problems = [];
+try {
+  const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
+  page.on('console', message => {
+    if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
+  });
+  page.on('pageerror', error => problems.push(`page error: ${error.message}`));
+  const url = `${pathToFileURL(viewerPath).href}?port=${port}`;
+  await page.goto(url);
+  await page.waitForFunction(
+    n => /^vnect: (\d+) frames$/.test(document.title) &&
+         Number(document.title.match(/(\d+)/)[1]) >= n,
+    minFrames, { timeout: 60000 });
+  const status = await page.textContent('#status');
+  // Two animation frames, so the canvas shows the latest pose.
+  await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const drawing = await page.evaluate(([r, g, b]) => {
+    const canvas = document.getElementById('view');
+    const pixels = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let count = 0, top = canvas.height, bottom = -1;
+    for (let i = 0; i < pixels.length; i += 4) {
+      if (Math.abs(pixels[i] - r) + Math.abs(pixels[i + 1] - g) + Math.abs(pixels[i + 2] - b) < 30) {
+        ++count;
+        const y = Math.floor(i / 4 / canvas.width);
+        top = Math.min(top, y);
+        bottom = Math.max(bottom, y);
+      }
+    }
+    return { count, top, bottom, height: canvas.height };
+  }, BONE_RGB);
+  const fraction = drawing.count ? (drawing.bottom - drawing.top) / drawing.height : 0;
+  console.log(`status "${status}"; ${drawing.count} bone pixels spanning rows ` +
+              `${drawing.top}..${drawing.bottom} (${(100 * fraction).toFixed(0)}% of the height)`);
+  if (!/\(tracked\)/.test(status)) problems.push(`status does not show a tracked frame: "${status}"`);
+  if (fraction < MIN_HEIGHT_FRACTION) {
+    problems.push(`the skeleton spans ${(100 * fraction).toFixed(0)}% of the height, ` +
+                  `expected at least ${100 * MIN_HEIGHT_FRACTION}%`);
+  }
+} catch (error) {
+  problems.push(String(error));
+} finally {
+  await browser.close();
+}
+for (const problem of problems) console.error(problem);
+process.exit(problems.length ? 1 : 0);
