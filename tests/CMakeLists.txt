@@ -35,3 +35,11 @@ if(VNECT_BUILD_TESTS)
                    ${VNECT_DATA_DIR})
   set_tests_properties(display_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 endif()
+
+# liblo's `oscdump` receives what `vnect run --vmc` sends, frame for frame.
+if(VNECT_BUILD_TESTS)
+  add_test(NAME vmc_oscdump
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vmc_oscdump_test.sh $<TARGET_FILE:vnect>
+                   ${VNECT_DATA_DIR})
+  set_tests_properties(vmc_oscdump PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
