@@ -43,3 +43,11 @@ if(VNECT_BUILD_TESTS)
                    ${VNECT_DATA_DIR})
   set_tests_properties(vmc_oscdump PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# The live path: an HTTP MJPEG stream served by FFmpeg at the video's frame rate.
+if(VNECT_BUILD_TESTS)
+  add_test(NAME live_stream
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_stream_test.sh $<TARGET_FILE:vnect>
+                   ${VNECT_DATA_DIR})
+  set_tests_properties(live_stream PROPERTIES TIMEOUT 120)
+endif()

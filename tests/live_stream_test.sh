@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# CI test of the live path: FFmpeg serves the shared video as an MJPEG stream over HTTP at its own
+# frame rate (a network camera); `vnect run` reads the URL, timestamps frames on arrival, drops
+# frames when it falls behind (and counts them), tracks the person, and ends by itself when the
+# stream stops.
+# Usage: live_stream_test.sh VNECT_BINARY DATA_DIR
+set -euo pipefail
+VNECT=$1
+DATA=$2
+WORK=$(mktemp -d)
+SERVER_PID=""
+cleanup() {
+  if [ -n "$SERVER_PID" ]; then kill "$SERVER_PID" 2>/dev/null || true; fi
+  rm -rf "$WORK"
+}
+trap cleanup EXIT
+PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+URL="http://127.0.0.1:$PORT/feed.mjpg"
+ffmpeg -loglevel error -re -i "$DATA/video/single_person_white_bg.mp4" -f mpjpeg -q:v 3 \
+  -listen 1 "$URL" &
+SERVER_PID=$!
+sleep 1
+"$VNECT" run --input "$URL" --model lite --json "$WORK/poses.jsonl" 2> "$WORK/summary.txt"
+wait "$SERVER_PID" || true
+SERVER_PID=""
+cat "$WORK/summary.txt"
+
+# 208 frames were sent; the summary says how many were processed and dropped.
+read -r frames tracked dropped < <(sed -n 's/^frames \([0-9]*\), tracked \([0-9]*\) .*dropped \([0-9]*\),.*/\1 \2 \3/p' \
+  "$WORK/summary.txt")
+lines=$(grep -c . "$WORK/poses.jsonl")
+echo "processed $frames (pose lines $lines), tracked $tracked, dropped $dropped"
+[ "$lines" -eq "$frames" ] || { echo "FAILED: $lines pose lines for $frames frames"; exit 1; }
+total=$((frames + dropped))
+# A stream may lose a frame or two at its start; nothing may be invented.
+[ "$total" -ge 200 ] && [ "$total" -le 208 ] || { echo "FAILED: processed + dropped = $total, sent 208"; exit 1; }
+[ "$tracked" -ge $((frames * 9 / 10)) ] || { echo "FAILED: only $tracked of $frames frames tracked"; exit 1; }
+# Arrival timestamps strictly increase and span about the stream's 8.3 s.
+python3 - "$WORK/poses.jsonl" <<'PY'
+import json, sys
+stamps = [json.loads(line)["timestamp_us"] for line in open(sys.argv[1])]
+assert all(b > a for a, b in zip(stamps, stamps[1:])), "timestamps do not increase"
+span = (stamps[-1] - stamps[0]) / 1e6
+print(f"timestamps span {span:.2f} s")
+assert 6.0 < span < 12.0, f"span {span:.2f} s is not the stream's ~8.3 s"
+PY
+echo "PASSED"
