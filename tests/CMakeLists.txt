@@ -3,51 +3,30 @@ vnect_test(backend_accuracy_test
   SOURCES backend_accuracy_test.cc
   DEPS vnect_fitting vnect_eval vnect_io)
 
-# three.js's BVHLoader imports what `vnect fit --bvh` writes (skipped without tools/js/node_modules).
-if(VNECT_BUILD_TESTS)
-  add_test(NAME bvh_threejs_import
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bvh_threejs_test.sh $<TARGET_FILE:vnect>
-                   ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR}/tools/js)
-  set_tests_properties(bvh_threejs_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+if(NOT VNECT_BUILD_TESTS)
+  return()
 endif()
 
+# A test that runs one of the shell scripts here with ARGN; exit 77 means skipped (a consumer that
+# is not installed; under CI the scripts fail instead, see script_test_lib.sh).
+function(vnect_script_test name script timeout_s)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${timeout_s})
+endfunction()
+
+# three.js's BVHLoader imports what `vnect fit --bvh` writes.
+vnect_script_test(bvh_threejs_import bvh_threejs_test.sh 120
+  $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR}/tools/js)
 # Blender 3.4's BVH importer takes what `vnect fit --bvh` and `vnect run --bvh` write (skipped
 # where blender is not installed: it is not part of scripts/setup.sh, being large).
-if(VNECT_BUILD_TESTS)
-  add_test(NAME bvh_blender_import
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bvh_blender_test.sh $<TARGET_FILE:vnect>
-                   ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
-  set_tests_properties(bvh_blender_import PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
-endif()
-
+vnect_script_test(bvh_blender_import bvh_blender_test.sh 300
+  $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 # The live viewer page in headless Chromium draws what `vnect run --websocket` serves.
-if(VNECT_BUILD_TESTS)
-  add_test(NAME viewer_chromium
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_chromium_test.sh $<TARGET_FILE:vnect>
-                   ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
-  set_tests_properties(viewer_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-endif()
-
+vnect_script_test(viewer_chromium viewer_chromium_test.sh 180
+  $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 # `vnect run --display` shows the overlay in a real window (under Xvfb).
-if(VNECT_BUILD_TESTS)
-  add_test(NAME display_xvfb
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/display_xvfb_test.sh $<TARGET_FILE:vnect>
-                   ${VNECT_DATA_DIR})
-  set_tests_properties(display_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-endif()
-
+vnect_script_test(display_xvfb display_xvfb_test.sh 180 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
 # liblo's `oscdump` receives what `vnect run --vmc` sends, frame for frame.
-if(VNECT_BUILD_TESTS)
-  add_test(NAME vmc_oscdump
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vmc_oscdump_test.sh $<TARGET_FILE:vnect>
-                   ${VNECT_DATA_DIR})
-  set_tests_properties(vmc_oscdump PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-endif()
-
+vnect_script_test(vmc_oscdump vmc_oscdump_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
 # The live path: an HTTP MJPEG stream served by FFmpeg at the video's frame rate.
-if(VNECT_BUILD_TESTS)
-  add_test(NAME live_stream
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_stream_test.sh $<TARGET_FILE:vnect>
-                   ${VNECT_DATA_DIR})
-  set_tests_properties(live_stream PROPERTIES TIMEOUT 120)
-endif()
+vnect_script_test(live_stream live_stream_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})

@@ -7,22 +7,16 @@
 set -euo pipefail
 VNECT=$1
 DATA=$2
-WORK=$(mktemp -d)
-SERVER_PID=""
-cleanup() {
-  if [ -n "$SERVER_PID" ]; then kill "$SERVER_PID" 2>/dev/null || true; fi
-  rm -rf "$WORK"
-}
-trap cleanup EXIT
-PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+source "$(dirname "$0")/script_test_lib.sh"
+PORT=$(free_port tcp)
 URL="http://127.0.0.1:$PORT/feed.mjpg"
 ffmpeg -loglevel error -re -i "$DATA/video/single_person_white_bg.mp4" -f mpjpeg -q:v 3 \
   -listen 1 "$URL" &
 SERVER_PID=$!
+BACKGROUND_PIDS+=("$SERVER_PID")
 sleep 1
 "$VNECT" run --input "$URL" --model lite --json "$WORK/poses.jsonl" 2> "$WORK/summary.txt"
 wait "$SERVER_PID" || true
-SERVER_PID=""
 cat "$WORK/summary.txt"
 
 # 208 frames were sent; the summary says how many were processed and dropped.
@@ -30,11 +24,11 @@ read -r frames tracked dropped < <(sed -n 's/^frames \([0-9]*\), tracked \([0-9]
   "$WORK/summary.txt")
 lines=$(grep -c . "$WORK/poses.jsonl")
 echo "processed $frames (pose lines $lines), tracked $tracked, dropped $dropped"
-[ "$lines" -eq "$frames" ] || { echo "FAILED: $lines pose lines for $frames frames"; exit 1; }
+[ "$lines" -eq "$frames" ] || fail "$lines pose lines for $frames frames"
 total=$((frames + dropped))
 # A stream may lose a frame or two at its start; nothing may be invented.
-[ "$total" -ge 200 ] && [ "$total" -le 208 ] || { echo "FAILED: processed + dropped = $total, sent 208"; exit 1; }
-[ "$tracked" -ge $((frames * 9 / 10)) ] || { echo "FAILED: only $tracked of $frames frames tracked"; exit 1; }
+[ "$total" -ge 200 ] && [ "$total" -le 208 ] || fail "processed + dropped = $total, sent 208"
+[ "$tracked" -ge $((frames * 9 / 10)) ] || fail "only $tracked of $frames frames tracked"
 # Arrival timestamps strictly increase and span about the stream's 8.3 s.
 python3 - "$WORK/poses.jsonl" <<'PY'
 import json, sys

@@ -6,47 +6,31 @@
 # for 20 pose lines and checks the drawing (a tracked, upright, person-sized skeleton; no console
 # error); then the run is stopped with SIGINT and must exit cleanly.
 # Usage: viewer_chromium_test.sh VNECT_BINARY DATA_DIR SOURCE_DIR
-# Exit 77 (skipped) without Chromium or tools/js/node_modules, except under CI (CI=true), where a
-# missing consumer is a failure: scripts/setup.sh installs both.
+# Skipped (77) without Chromium or tools/js/node_modules, a failure under CI (scripts/setup.sh
+# installs both).
 set -euo pipefail
 VNECT=$1
 DATA=$2
 SOURCE=$3
 JS=$SOURCE/tools/js
 CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
-skip() {
-  if [ "${CI:-}" = "true" ]; then echo "FAILED (CI): $1"; exit 1; fi
-  echo "SKIPPED: $1"; exit 77
-}
+source "$(dirname "$0")/script_test_lib.sh"
 [ -d "$JS/node_modules/playwright-core" ] || skip "$JS/node_modules is missing; run 'npm ci' in tools/js"
 [ -x "$CHROMIUM" ] || skip "$CHROMIUM is not installed (Debian package chromium)"
 command -v node >/dev/null || skip "node is not installed"
 
-WORK=$(mktemp -d)
-RUN_PID=""
-cleanup() {
-  if [ -n "$RUN_PID" ]; then kill "$RUN_PID" 2>/dev/null || true; fi
-  rm -rf "$WORK"
-}
-trap cleanup EXIT
-# A port nobody listens on now (the kernel picks it).
-PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-
-ffmpeg -loglevel error -stream_loop 3 -i "$DATA/video/single_person_white_bg.mp4" -c copy \
-  "$WORK/loop.mp4"
+PORT=$(free_port tcp)
+loop_video "$DATA/video/single_person_white_bg.mp4" 4 "$WORK/loop.mp4"
 "$VNECT" run --input "$WORK/loop.mp4" --model lite --realtime \
   --websocket "$PORT" --quiet 2> "$WORK/run.err" &
 RUN_PID=$!
+BACKGROUND_PIDS+=("$RUN_PID")
 # The server is up once the port accepts connections (model loading takes a moment).
 for _ in $(seq 100); do
   if (exec 3<>"/dev/tcp/127.0.0.1/$PORT") 2>/dev/null; then break; fi
-  kill -0 "$RUN_PID" 2>/dev/null || { cat "$WORK/run.err"; echo "FAILED: vnect run exited early"; exit 1; }
+  kill -0 "$RUN_PID" 2>/dev/null || { cat "$WORK/run.err"; fail "vnect run exited early"; }
   sleep 0.1
 done
 CHROMIUM=$CHROMIUM node "$JS/check_viewer.mjs" "$SOURCE/tools/web/viewer.html" "$PORT" 20
-kill -INT "$RUN_PID"
-status=0
-wait "$RUN_PID" || status=$?
-RUN_PID=""
-[ "$status" -eq 0 ] || { cat "$WORK/run.err"; echo "FAILED: vnect run exited $status after SIGINT"; exit 1; }
+interrupt_and_expect_clean_exit "$RUN_PID" "$WORK/run.err"
 echo "PASSED"

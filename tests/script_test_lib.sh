@@ -1,0 +1,40 @@
+# Sourced by the shell tests in tests/: a scratch folder, background processes that are killed on
+# exit, "skipped" that is a failure under CI, free ports, and the shared video looped.
+# After sourcing: $WORK exists and is removed at exit, with every PID in BACKGROUND_PIDS killed.
+
+# Exit 77 (ctest: skipped) when an optional consumer is missing, except under CI (CI=true; .ci/run
+# sets it), where scripts/setup.sh must have installed it, so a missing one is a failure.
+skip() {
+  if [ "${CI:-}" = "true" ]; then echo "FAILED (CI): $1"; exit 1; fi
+  echo "SKIPPED: $1"; exit 77
+}
+
+fail() { echo "FAILED: $1"; exit 1; }
+
+WORK=$(mktemp -d)
+BACKGROUND_PIDS=()
+cleanup_script_test() {
+  for pid in "${BACKGROUND_PIDS[@]}"; do kill "$pid" 2>/dev/null || true; done
+  rm -rf "$WORK"
+}
+trap cleanup_script_test EXIT
+
+# free_port tcp|udp: a loopback port nobody uses now (the kernel picks it).
+free_port() {
+  local kind=SOCK_STREAM
+  [ "$1" = "udp" ] && kind=SOCK_DGRAM
+  python3 -c "import socket; s = socket.socket(socket.AF_INET, socket.$kind); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])"
+}
+
+# loop_video SRC TIMES OUT: SRC played TIMES times in a row, without re-encoding.
+loop_video() {
+  ffmpeg -loglevel error -stream_loop $(($2 - 1)) -i "$1" -c copy -y "$3"
+}
+
+# interrupt_and_expect_clean_exit PID LOG: Ctrl-C (SIGINT) must end a run with exit status 0.
+interrupt_and_expect_clean_exit() {
+  kill -INT "$1"
+  local status=0
+  wait "$1" || status=$?
+  [ "$status" -eq 0 ] || { cat "$2"; fail "vnect run exited $status after SIGINT"; }
+}
