@@ -1,5 +1,5 @@
 vnect_module(infer
-  SOURCES flatbuffer_reader.cc graph.cc tflite_reader.cc reference_ops.cc reference_executor.cc
+  SOURCES flatbuffer_reader.cc graph.cc graph_pruning.cc tflite_reader.cc reference_ops.cc reference_executor.cc
           xnnpack_executor.cc interpreter.cc
   PUBLIC_DEPS vnect_core
   PRIVATE_DEPS vnect_xnnpack)
@@ -9,7 +9,7 @@ add_library(vnect_infer_testing STATIC test_model_builder.cc)
 target_include_directories(vnect_infer_testing PUBLIC ${CMAKE_SOURCE_DIR}/src)
 
 vnect_test(infer_test
-  SOURCES interpreter_test.cc executor_test.cc tflite_reader_test.cc
+  SOURCES interpreter_test.cc executor_test.cc tflite_reader_test.cc graph_pruning_test.cc
   DEPS vnect_infer vnect_infer_testing)
 
 vnect_benchmark(interpreter_benchmark

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "vnect/infer/executor.h"
+#include "vnect/infer/graph_pruning.h"
 #include "vnect/infer/tflite_reader.h"
 
 namespace vnect::infer {
@@ -96,6 +97,10 @@ StatusOr<std::unique_ptr<Interpreter>> Interpreter::Create(const std::string& mo
                                                            const InterpreterOptions& options) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   VNECT_ASSIGN_OR_RETURN(TfliteModel model, ReadTfliteModel(model_path));
+  if (!options.outputs.empty()) {
+    const Status pruned = PruneToOutputs(options.outputs, &model.graph);
+    if (!pruned.ok()) return pruned.WithContext("model '" + model_path + "'");
+  }
   auto interpreter =
       std::make_unique<GraphInterpreter>(std::make_unique<Graph>(std::move(model.graph)));
   VNECT_RETURN_IF_ERROR(interpreter->Prepare(options));

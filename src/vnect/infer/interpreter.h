@@ -19,6 +19,11 @@ struct TensorInfo {
 struct InterpreterOptions {
   int num_threads = 1;         // Worker threads for the XNNPACK backend, >= 1.
   bool use_reference = false;  // Run the plain reference ops instead of XNNPACK (slow; for tests).
+  // Names of the model outputs to compute; empty: all of them. Ops that only the other outputs
+  // need are not run (e.g. a segmentation head nobody reads); outputs() then lists just these,
+  // in the model's order, with values identical to a run of the whole model. A name the model
+  // does not have makes Create() fail with kNotFound listing the names there are.
+  std::vector<std::string> outputs;
   Status Validate() const;
 };
 

@@ -26,7 +26,14 @@ std::string ShapeString(const std::vector<int>& shape) {
   return s + "]";
 }
 
+// The outputs the regressor reads. The landmark models' segmentation mask (Identity_2, a
+// full-resolution head) is not among them, so the engine does not compute it.
+const std::vector<std::string> kDetectorOutputs = {"Identity", "Identity_1"};
+const std::vector<std::string> kLandmarkOutputs = {"Identity", "Identity_1", "Identity_3",
+                                                   "Identity_4"};
+
 StatusOr<std::unique_ptr<infer::Interpreter>> LoadModel(const std::string& path,
+                                                        const std::vector<std::string>& outputs,
                                                         const BlazePoseOptions& options) {
   if (!std::filesystem::exists(path)) {
     return NotFoundError("BlazePose model '" + path +
@@ -36,6 +43,7 @@ StatusOr<std::unique_ptr<infer::Interpreter>> LoadModel(const std::string& path,
   infer::InterpreterOptions interpreter_options;
   interpreter_options.num_threads = options.num_threads;
   interpreter_options.use_reference = options.use_reference_ops;
+  interpreter_options.outputs = outputs;
   auto interpreter = infer::Interpreter::Create(path, interpreter_options);
   if (!interpreter.ok()) return interpreter.status().WithContext("loading '" + path + "'");
   return std::move(interpreter).value();
@@ -116,13 +124,14 @@ StatusOr<std::unique_ptr<BlazePoseRegressor>> BlazePoseRegressor::Create(
     const BlazePoseOptions& options) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   const std::filesystem::path dir(options.model_dir);
-  VNECT_ASSIGN_OR_RETURN(auto detector,
-                         LoadModel((dir / "pose_detection.tflite").string(), options));
+  VNECT_ASSIGN_OR_RETURN(
+      auto detector,
+      LoadModel((dir / "pose_detection.tflite").string(), kDetectorOutputs, options));
   VNECT_ASSIGN_OR_RETURN(
       auto landmarker,
       LoadModel((dir / (std::string("pose_landmark_") + LandmarkModelName(options.model) +
                         ".tflite")).string(),
-                options));
+                kLandmarkOutputs, options));
   std::unique_ptr<BlazePoseRegressor> regressor(
       new BlazePoseRegressor(options, std::move(detector), std::move(landmarker)));
   VNECT_RETURN_IF_ERROR(regressor->ResolveOutputs());
