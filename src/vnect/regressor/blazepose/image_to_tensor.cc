@@ -5,6 +5,10 @@
 
 #include <glog/logging.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace vnect::blazepose {
 
 LetterboxPadding PadRoiToAspect(int output_width, int output_height, RotatedRect* roi) {
@@ -21,6 +25,44 @@ LetterboxPadding PadRoiToAspect(int output_width, int output_height, RotatedRect
   }
   return {horizontal, vertical, horizontal, vertical};
 }
+
+namespace {
+
+#if defined(__SSE2__)
+// Bytes 0-3 of `bytes` as four floats.
+inline __m128 LowBytesToFloats(__m128i bytes) {
+  const __m128i zero = _mm_setzero_si128();
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(bytes, zero), zero));
+}
+
+// The scalar `sample` of ImageToTensor for one tensor pixel, all three channels in one register:
+// the same float operations in the same order, so the same values bit for bit. `p00` is the
+// top-left pixel of the 2 × 2 neighbourhood, `ax`, `ay` the weights in every lane. Reads pixels
+// x0 .. x0 + 2 of rows y0 and y0 + 1 (each row pair is one 8-byte load), so x0 + 2 must exist.
+inline void SampleSse2(const uint8_t* p00, size_t step, __m128 ax, __m128 ay, __m128 alpha,
+                       __m128 beta, float* out) {
+  const __m128i top_pair = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p00));
+  const __m128i bottom_pair = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p00 + step));
+  const __m128 q00 = LowBytesToFloats(top_pair);
+  const __m128 q01 = LowBytesToFloats(_mm_srli_si128(top_pair, 3));
+  const __m128 q10 = LowBytesToFloats(bottom_pair);
+  const __m128 q11 = LowBytesToFloats(_mm_srli_si128(bottom_pair, 3));
+  const __m128 top = _mm_add_ps(q00, _mm_mul_ps(ax, _mm_sub_ps(q01, q00)));
+  const __m128 bottom = _mm_add_ps(q10, _mm_mul_ps(ax, _mm_sub_ps(q11, q10)));
+  const __m128 bgr =
+      _mm_add_ps(_mm_mul_ps(_mm_add_ps(top, _mm_mul_ps(ay, _mm_sub_ps(bottom, top))), alpha), beta);
+  const __m128 rgb = _mm_shuffle_ps(bgr, bgr, _MM_SHUFFLE(3, 0, 1, 2));
+  _mm_storel_pi(reinterpret_cast<__m64*>(out), rgb);  // R, G
+  _mm_store_ss(out + 2, _mm_movehl_ps(rgb, rgb));     // B
+}
+
+template <int kLane>
+inline __m128 Broadcast(__m128 v) {
+  return _mm_shuffle_ps(v, v, _MM_SHUFFLE(kLane, kLane, kLane, kLane));
+}
+#endif
+
+}  // namespace
 
 void ImageToTensor(const cv::Mat& bgr, const RotatedRect& roi,
                    const TensorTransformOptions& options, float* tensor) {
@@ -62,31 +104,76 @@ void ImageToTensor(const cv::Mat& bgr, const RotatedRect& roi,
       out[ch] = (top + ay * (bottom - top)) * alpha + beta;
     }
   };
+  // One tensor pixel at image position (x, y), anywhere.
+  auto pixel = [&](float x, float y, float* out) {
+    if (x >= 0.5f && y >= 0.5f && x < width - 0.5f && y < height - 0.5f) {
+      sample(x - 0.5f, y - 0.5f, 3, step, out);  // Interior: no clamping needed.
+      return;
+    }
+    // Outside (or not a number, from a degenerate region: never read memory with it).
+    if (!std::isfinite(x) || !std::isfinite(y) ||
+        (zero_border && (x < 0.0f || x > width || y < 0.0f || y > height))) {
+      out[0] = out[1] = out[2] = beta;
+      return;
+    }
+    // Edge: clamp to the outermost pixel centres (replicated border).
+    const float fx = std::clamp(x - 0.5f, 0.0f, static_cast<float>(width - 1));
+    const float fy = std::clamp(y - 0.5f, 0.0f, static_cast<float>(height - 1));
+    const bool last_col = static_cast<int>(fx) >= width - 1;
+    const bool last_row = static_cast<int>(fy) >= height - 1;
+    sample(fx, fy, last_col ? 0 : 3, last_row ? 0 : step, out);
+  };
+#if defined(__SSE2__)
+  // Four tensor pixels at a time: positions, tests and weights as the scalar code computes them
+  // (same operations per lane); a group whose four samples lie in the interior, away from the
+  // last two columns (SampleSse2's loads), is sampled without branches, any other group pixel by
+  // pixel. This made the 256 × 256 crop, most of a tracking frame's pre/post-processing,
+  // several times faster.
+  const __m128 alpha_v = _mm_set1_ps(alpha), beta_v = _mm_set1_ps(beta);
+  const __m128 m00_v = _mm_set1_ps(m00), m10_v = _mm_set1_ps(m10);
+  const __m128 half = _mm_set1_ps(0.5f), inv_out_w_v = _mm_set1_ps(inv_out_w);
+  const __m128 x_limit = _mm_set1_ps(width - 1.5f), y_limit = _mm_set1_ps(height - 0.5f);
+  const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
+#endif
   for (int j = 0; j < out_h; ++j) {
     const float v = (j + 0.5f) / out_h;
     const float row_x = m01 * v + t0;
     const float row_y = m11 * v + t1;
     float* out = tensor + static_cast<size_t>(j) * out_w * 3;
-    for (int i = 0; i < out_w; ++i, out += 3) {
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128 row_x_v = _mm_set1_ps(row_x), row_y_v = _mm_set1_ps(row_y);
+    for (; i + 4 <= out_w; i += 4, out += 12) {
+      const __m128 u = _mm_mul_ps(
+          _mm_add_ps(_mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(i), lanes)), half), inv_out_w_v);
+      const __m128 x = _mm_add_ps(_mm_mul_ps(m00_v, u), row_x_v);
+      const __m128 y = _mm_add_ps(_mm_mul_ps(m10_v, u), row_y_v);
+      const __m128 inside = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(x, half), _mm_cmplt_ps(x, x_limit)),
+                                       _mm_and_ps(_mm_cmpge_ps(y, half), _mm_cmplt_ps(y, y_limit)));
+      if (_mm_movemask_ps(inside) != 0xf) {
+        alignas(16) float xs[4], ys[4];
+        _mm_store_ps(xs, x);
+        _mm_store_ps(ys, y);
+        for (int k = 0; k < 4; ++k) pixel(xs[k], ys[k], out + 3 * k);
+        continue;
+      }
+      const __m128 fx = _mm_sub_ps(x, half), fy = _mm_sub_ps(y, half);
+      const __m128i x0 = _mm_cvttps_epi32(fx), y0 = _mm_cvttps_epi32(fy);
+      const __m128 ax = _mm_sub_ps(fx, _mm_cvtepi32_ps(x0));
+      const __m128 ay = _mm_sub_ps(fy, _mm_cvtepi32_ps(y0));
+      alignas(16) int32_t xi[4], yi[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(xi), x0);
+      _mm_store_si128(reinterpret_cast<__m128i*>(yi), y0);
+      auto p00 = [&](int k) { return data + yi[k] * step + xi[k] * 3; };
+      SampleSse2(p00(0), step, Broadcast<0>(ax), Broadcast<0>(ay), alpha_v, beta_v, out);
+      SampleSse2(p00(1), step, Broadcast<1>(ax), Broadcast<1>(ay), alpha_v, beta_v, out + 3);
+      SampleSse2(p00(2), step, Broadcast<2>(ax), Broadcast<2>(ay), alpha_v, beta_v, out + 6);
+      SampleSse2(p00(3), step, Broadcast<3>(ax), Broadcast<3>(ay), alpha_v, beta_v, out + 9);
+    }
+#endif
+    for (; i < out_w; ++i, out += 3) {
       const float u = (i + 0.5f) * inv_out_w;
-      const float x = m00 * u + row_x;  // Image pixels, continuous.
-      const float y = m10 * u + row_y;
-      if (x >= 0.5f && y >= 0.5f && x < width - 0.5f && y < height - 0.5f) {
-        sample(x - 0.5f, y - 0.5f, 3, step, out);  // Interior: no clamping needed.
-        continue;
-      }
-      // Outside (or not a number, from a degenerate region: never read memory with it).
-      if (!std::isfinite(x) || !std::isfinite(y) ||
-          (zero_border && (x < 0.0f || x > width || y < 0.0f || y > height))) {
-        out[0] = out[1] = out[2] = beta;
-        continue;
-      }
-      // Edge: clamp to the outermost pixel centres (replicated border).
-      const float fx = std::clamp(x - 0.5f, 0.0f, static_cast<float>(width - 1));
-      const float fy = std::clamp(y - 0.5f, 0.0f, static_cast<float>(height - 1));
-      const bool last_col = static_cast<int>(fx) >= width - 1;
-      const bool last_row = static_cast<int>(fy) >= height - 1;
-      sample(fx, fy, last_col ? 0 : 3, last_row ? 0 : step, out);
+      pixel(m00 * u + row_x, m10 * u + row_y, out);  // Image pixels, continuous.
     }
   }
 }

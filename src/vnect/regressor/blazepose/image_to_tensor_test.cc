@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <numbers>
+#include <random>
 #include <vector>
 
 namespace vnect::blazepose {
@@ -108,6 +110,55 @@ TEST(ImageToTensor, RotationTurnsTheRegionsUpTowardsPlusX) {
     for (int x = 0; x < 3; ++x) {
       EXPECT_NEAR(tensor[(y * 3 + x) * 3 + 2], rotated.at<cv::Vec3b>(y, x)[0], 1e-3) << x << "," << y;
     }
+  }
+}
+
+// A direct double-precision version of the header's contract for one tensor value: the bilinear
+// sample at the image position of the tensor pixel's centre, positions clamped to the outermost
+// pixel centres (replicated border), channel `rgb` of the BGR image.
+double DirectSample(const cv::Mat& image, const RotatedRect& roi, int out_w, int out_h, int i,
+                    int j, int rgb) {
+  const double u = (i + 0.5) / out_w - 0.5, v = (j + 0.5) / out_h - 0.5;
+  const double c = std::cos(double{roi.rotation}), s = std::sin(double{roi.rotation});
+  const double x = roi.center_x + u * roi.width * c - v * roi.height * s - 0.5;
+  const double y = roi.center_y + u * roi.width * s + v * roi.height * c - 0.5;
+  const double fx = std::clamp(x, 0.0, image.cols - 1.0), fy = std::clamp(y, 0.0, image.rows - 1.0);
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  const int x1 = std::min(x0 + 1, image.cols - 1), y1 = std::min(y0 + 1, image.rows - 1);
+  auto at = [&](int yy, int xx) { return double{image.at<cv::Vec3b>(yy, xx)[2 - rgb]}; };
+  const double ax = fx - x0, ay = fy - y0;
+  const double top = at(y0, x0) * (1 - ax) + at(y0, x1) * ax;
+  const double bottom = at(y1, x0) * (1 - ax) + at(y1, x1) * ax;
+  return top * (1 - ay) + bottom * ay;
+}
+
+// Every tensor value of a turned region that covers the interior, the edges and the outside of a
+// random image (odd sizes, so no row is a multiple of a vector width) against DirectSample: the
+// vectorised interior, the scalar edge and the replicated border all agree with the contract.
+TEST(ImageToTensor, RotatedCropMatchesADirectBilinearSample) {
+  cv::Mat image(61, 97, CV_8UC3);
+  std::mt19937 random(7);
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols * 3; ++x) image.ptr<uint8_t>(y)[x] = random() & 0xff;
+  }
+  const int out_w = 53, out_h = 47;
+  for (const RotatedRect& roi : {RotatedRect{48.0f, 30.0f, 60.0f, 50.0f, 0.0f},
+                                 RotatedRect{60.3f, 25.7f, 80.0f, 70.0f, 0.61f},
+                                 RotatedRect{20.0f, 40.0f, 33.0f, 33.0f, -2.3f}}) {
+    std::vector<float> tensor(out_w * out_h * 3);
+    ImageToTensor(image, roi, Bytes(out_w, out_h, BorderMode::kReplicate), tensor.data());
+    double worst = 0.0;
+    for (int j = 0; j < out_h; ++j) {
+      for (int i = 0; i < out_w; ++i) {
+        for (int ch = 0; ch < 3; ++ch) {
+          const double diff = std::abs(tensor[(j * out_w + i) * 3 + ch] -
+                                       DirectSample(image, roi, out_w, out_h, i, j, ch));
+          worst = std::max(worst, diff);
+        }
+      }
+    }
+    // Values are bytes (0-255); float32 positions are off by ~1e-5 px, times a slope of <= 255.
+    EXPECT_LT(worst, 0.02) << "rotation " << roi.rotation;
   }
 }
 
