@@ -1,6 +1,7 @@
 # The per-frame pipeline: source → regressor → back end → sinks; the only module with threads.
 vnect_module(pipeline
-  SOURCES latency_stats.cc pipeline.cc regressor_factory.cc run_job.cc run_outputs.cc
+  SOURCES cnn_tracker_options.cc latency_stats.cc pipeline.cc regressor_factory.cc run_job.cc
+          run_outputs.cc
   PUBLIC_DEPS vnect_core vnect_video vnect_regressor vnect_io vnect_fitting vnect_geometry
               vnect_blazepose vnect_location_map vnect_stream Threads::Threads
   PRIVATE_DEPS opencv_highgui)

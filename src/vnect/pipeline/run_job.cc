@@ -6,6 +6,7 @@
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/io/bvh_writer.h"
+#include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/pipeline/skeleton_tracker_back_end.h"
 
 namespace vnect {
@@ -68,7 +69,7 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
 
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<PoseRegressor> regressor,
                          CreatePoseRegressor(options.model, options.regressor));
-  SkeletonTrackerOptions tracker_options;
+  SkeletonTrackerOptions tracker_options = CnnTrackerOptions();
   tracker_options.camera = camera;
   tracker_options.person_height_mm = options.person_height_mm;
   tracker_options.calibration_frames = options.calibration_frames;

@@ -1,8 +1,10 @@
 // `vnect run`'s whole job on the shared video with the real BlazePose models: every frame
-// tracked, outputs complete, and the fitted skeleton far steadier than the raw network output.
+// tracked, outputs complete, and the fitted skeleton at least 3x steadier than the raw network
+// output without trailing it (docs/run.md, "Jitter").
 #include "vnect/pipeline/run_job.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "vnect/fitting/root_solver.h"
+#include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/io/pose_jsonl.h"
 #include "vnect/video/frame_source.h"
@@ -76,6 +79,91 @@ double AccelerationErrorMm(const std::vector<Joints3D>& pred, const std::vector<
   return count > 0 ? sum / count : 0.0;
 }
 
+// The bias a smoother pays: the mean distance of `pred` to the reference over all frames and
+// the 14 evaluation joints, mm.
+double MeanDistanceMm(const std::vector<Joints3D>& pred, const std::vector<Joints3D>& ref) {
+  double sum = 0.0;
+  int count = 0;
+  for (size_t t = 0; t < pred.size(); ++t) {
+    for (Joint j : kEvalJoints) {
+      sum += (pred[t][j] - ref[t][j]).norm();
+      ++count;
+    }
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+// How many frames `delayed` trails `raw` at joint j: the shift s (sub-frame, by a parabola through
+// the peak and its neighbours) that maximises the cross-correlation Σ_t a(t) b(t + s) of the
+// mean-free trajectories along the axis on which the raw joint moves most.
+double LagFrames(const std::vector<Joints3D>& raw, const std::vector<Joints3D>& delayed, Joint j) {
+  const int n = static_cast<int>(raw.size());
+  std::array<double, 3> raw_mean{}, delayed_mean{}, raw_variance{};
+  for (int t = 0; t < n; ++t) {
+    for (int c = 0; c < 3; ++c) {
+      raw_mean[c] += raw[t][j][c] / n;
+      delayed_mean[c] += delayed[t][j][c] / n;
+    }
+  }
+  for (int t = 0; t < n; ++t) {
+    for (int c = 0; c < 3; ++c) raw_variance[c] += std::pow(raw[t][j][c] - raw_mean[c], 2);
+  }
+  const int axis = static_cast<int>(std::max_element(raw_variance.begin(), raw_variance.end()) -
+                                    raw_variance.begin());
+  auto correlation = [&](int shift) {
+    double sum = 0.0;
+    int count = 0;
+    for (int t = std::max(0, -shift); t < std::min(n, n - shift); ++t) {
+      sum += (raw[t][j][axis] - raw_mean[axis]) * (delayed[t + shift][j][axis] - delayed_mean[axis]);
+      ++count;
+    }
+    return sum / count;
+  };
+  constexpr int kMaxShift = 10;
+  int best = -kMaxShift;
+  for (int s = -kMaxShift + 1; s <= kMaxShift; ++s) {
+    if (correlation(s) > correlation(best)) best = s;
+  }
+  const double left = correlation(best - 1), peak = correlation(best),
+               right = correlation(best + 1);
+  const double curvature = left - 2.0 * peak + right;
+  return best + (curvature < 0.0 ? 0.5 * (left - right) / curvature : 0.0);
+}
+
+// The lag of the limb ends, whose motion is fastest: mean over both wrists and ankles, frames.
+double LimbLagFrames(const std::vector<Joints3D>& raw, const std::vector<Joints3D>& delayed) {
+  constexpr std::array<Joint, 4> kLimbEnds = {kRightWrist, kLeftWrist, kRightAnkle, kLeftAnkle};
+  double sum = 0.0;
+  for (Joint j : kLimbEnds) sum += LagFrames(raw, delayed, j);
+  return sum / kLimbEnds.size();
+}
+
+// One output's steadiness and its cost, against the raw per-frame estimate.
+struct Steadiness {
+  double local_jitter, global_jitter;  // Mean |second difference|, mm/frame².
+  double local_accel, global_accel;    // Acceleration error vs the smoothed raw estimate.
+  double local_distance, global_distance;  // Mean distance to the smoothed raw estimate, mm.
+  double local_lag, global_lag;        // LimbLagFrames against the raw estimate.
+};
+
+Steadiness Measure(const std::vector<Joints3D>& local, const std::vector<Joints3D>& global,
+                   const std::vector<Joints3D>& raw_local, const std::vector<Joints3D>& raw_global) {
+  const std::vector<Joints3D> ref_local = SmoothReference(raw_local);
+  const std::vector<Joints3D> ref_global = SmoothReference(raw_global);
+  return {MeanSecondDifferenceMm(local),       MeanSecondDifferenceMm(global),
+          AccelerationErrorMm(local, ref_local), AccelerationErrorMm(global, ref_global),
+          MeanDistanceMm(local, ref_local),      MeanDistanceMm(global, ref_global),
+          LimbLagFrames(raw_local, local),       LimbLagFrames(raw_global, global)};
+}
+
+void Print(const char* name, const Steadiness& s, const Steadiness& raw) {
+  std::printf("%-34s %6.2f %5.2fx %6.2f %5.2fx %6.2f %5.2fx %6.2f %5.2fx %6.1f %6.1f %5.2f %5.2f\n",
+              name, s.local_jitter, raw.local_jitter / s.local_jitter, s.global_jitter,
+              raw.global_jitter / s.global_jitter, s.local_accel, raw.local_accel / s.local_accel,
+              s.global_accel, raw.global_accel / s.global_accel, s.local_distance,
+              s.global_distance, s.local_lag, s.global_lag);
+}
+
 TEST(RunJob, TracksTheSharedVideoSteadily) {
   fs::path dir = fs::temp_directory_path() / "vnect_run_job_test";
   fs::remove_all(dir);
@@ -92,6 +180,7 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   auto camera = PinholeCamera::FromVerticalFov(54.0, 960, 540);
   ASSERT_TRUE(camera.ok());
   std::vector<Joints3D> raw_local, raw_global, fitted_local, fitted_global;
+  std::vector<Observation> observations;  // What the back end saw, to replay it below.
   int untracked = 0;
   PipelineSummary summary;
   Status status = (*job)->Run(
@@ -116,6 +205,12 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
         raw_global.push_back(global);
         fitted_local.push_back(r.pose.joints_3d_mm);
         fitted_global.push_back(r.pose.joints_3d_global_mm);
+        Observation& observation = observations.emplace_back();
+        observation.frame = r.frame.index;
+        observation.timestamp_us = r.frame.timestamp_us;
+        observation.image_size = Eigen::Vector2i(r.frame.bgr.cols, r.frame.bgr.rows);
+        observation.keypoints_2d = r.estimate.keypoints_2d;
+        observation.joints_3d_mm = r.estimate.joints_3d_mm;
       },
       &summary);
   ASSERT_TRUE(status.ok()) << status.ToString();
@@ -125,31 +220,46 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   EXPECT_EQ(summary.tracked_frames, summary.frames);
   EXPECT_EQ(summary.dropped_frames, 0);
 
-  const double raw_local_jitter = MeanSecondDifferenceMm(raw_local);
-  const double fitted_local_jitter = MeanSecondDifferenceMm(fitted_local);
-  const double raw_global_jitter = MeanSecondDifferenceMm(raw_global);
-  const double fitted_global_jitter = MeanSecondDifferenceMm(fitted_global);
-  std::printf("mean |second difference|, mm/frame^2: root-relative raw %.2f fitted %.2f (%.2fx); "
-              "global raw %.2f fitted %.2f (%.2fx)\n",
-              raw_local_jitter, fitted_local_jitter, raw_local_jitter / fitted_local_jitter,
-              raw_global_jitter, fitted_global_jitter, raw_global_jitter / fitted_global_jitter);
-  // Against the smoothed raw estimate as the reference motion.
-  const std::vector<Joints3D> ref_local = SmoothReference(raw_local);
-  const std::vector<Joints3D> ref_global = SmoothReference(raw_global);
-  const double raw_local_accel = AccelerationErrorMm(raw_local, ref_local);
-  const double fitted_local_accel = AccelerationErrorMm(fitted_local, ref_local);
-  const double raw_global_accel = AccelerationErrorMm(raw_global, ref_global);
-  const double fitted_global_accel = AccelerationErrorMm(fitted_global, ref_global);
-  std::printf("acceleration error vs smoothed raw, mm/frame^2: root-relative raw %.2f fitted %.2f "
-              "(%.2fx); global raw %.2f fitted %.2f (%.2fx)\n",
-              raw_local_accel, fitted_local_accel, raw_local_accel / fitted_local_accel,
-              raw_global_accel, fitted_global_accel, raw_global_accel / fitted_global_accel);
-  // Measured with the paper's back-end settings (docs/run.md): 2.5–3.2x. The issue's target is
-  // 3x; this guards what is reached, with a margin for decoder and model differences.
-  EXPECT_GE(raw_global_accel, 2.3 * fitted_global_accel);
-  EXPECT_GE(raw_local_accel, 2.6 * fitted_local_accel);
-  EXPECT_GE(raw_global_jitter, 2.1 * fitted_global_jitter);
-  EXPECT_GE(raw_local_jitter, 2.4 * fitted_local_jitter);
+  // The same observations through SkeletonTracker's own defaults (tuned on `vnect synth`), for
+  // what CnnTrackerOptions() gains and costs.
+  SkeletonTrackerOptions default_options;
+  default_options.camera = *camera;
+  default_options.person_height_mm = options.person_height_mm;
+  auto tracker = SkeletonTracker::Create(default_options);
+  ASSERT_TRUE(tracker.ok()) << tracker.status().ToString();
+  std::vector<Joints3D> default_local, default_global;
+  for (const Observation& observation : observations) {
+    auto pose = (*tracker)->Process(observation);
+    ASSERT_TRUE(pose.ok()) << pose.status().ToString();
+    ASSERT_EQ(pose->state, TrackingState::kTracked) << observation.frame;
+    default_local.push_back(pose->joints_3d_mm);
+    default_global.push_back(pose->joints_3d_global_mm);
+  }
+
+  const Steadiness raw = Measure(raw_local, raw_global, raw_local, raw_global);
+  const Steadiness defaults = Measure(default_local, default_global, raw_local, raw_global);
+  const Steadiness fitted = Measure(fitted_local, fitted_global, raw_local, raw_global);
+  std::printf("mm/frame^2 (ratio: raw / this), mm, frames   |2nd diff| local, global | accel "
+              "err vs smoothed raw local, global | dist to smoothed raw local global | lag local "
+              "global\n");
+  Print("raw per-frame", raw, raw);
+  Print("SkeletonTracker defaults", defaults, raw);
+  Print("vnect run (CnnTrackerOptions)", fitted, raw);
+
+  // Issue 4: at least 3x less jitter than the raw per-frame output, on every measure (measured
+  // 3.4-3.8x, docs/run.md; the margin covers decoder and model numerics).
+  EXPECT_GE(raw.local_jitter, 3.0 * fitted.local_jitter);
+  EXPECT_GE(raw.global_jitter, 3.0 * fitted.global_jitter);
+  EXPECT_GE(raw.local_accel, 3.0 * fitted.local_accel);
+  EXPECT_GE(raw.global_accel, 3.0 * fitted.global_accel);
+  // Not by smoothing the motion away: the limbs trail the raw estimate by under 2 frames
+  // (measured about 1.6; the defaults about 1.1) and the pose stays as close to the smoothed raw
+  // estimate as the defaults' (within 5 mm; the skeleton's fixed bone lengths account for most
+  // of the distance).
+  EXPECT_LT(fitted.local_lag, 2.0);
+  EXPECT_LT(fitted.global_lag, 2.0);
+  EXPECT_LT(fitted.local_distance, defaults.local_distance + 5.0);
+  EXPECT_LT(fitted.global_distance, defaults.global_distance + 5.0);
 
   auto poses = ReadPoses(options.outputs.json_path);
   ASSERT_TRUE(poses.ok()) << poses.status().ToString();
