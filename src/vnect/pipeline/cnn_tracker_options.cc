@@ -4,11 +4,16 @@ namespace vnect {
 
 SkeletonTrackerOptions CnnTrackerOptions() {
   SkeletonTrackerOptions options;
-  options.global_filter.min_cutoff_hz = 3.0;
-  options.global_filter.beta = 2e-3;  // Per mm/s: 2 Hz more cutoff per m/s of joint speed.
-  options.local_filter.d_cutoff_hz = 2.0;
+  // Every filter is set here, also where the value equals today's tracker default: they were
+  // tuned together on network output, and a re-tuning of the defaults on `vnect synth` data
+  // must not move them. β is per unit of the signal: px/s for K_t, mm/s for the 3D signals.
+  options.keypoints_filter = {.min_cutoff_hz = 1.7, .beta = 0.3};
+  options.local_filter = {.min_cutoff_hz = 2.0, .beta = 2e-3, .d_cutoff_hz = 2.0};
+  options.global_filter = {.min_cutoff_hz = 3.0, .beta = 2e-3};
+  options.root_filter.acceleration_sigma = 3000.0;
   options.root_filter.measurement_sigma_xy_mm = 50.0;
   options.root_filter.measurement_sigma_z_mm = 1500.0;
+  options.root_filter.initial_velocity_sigma_mm_per_s = 2000.0;
   return options;
 }
 

@@ -17,8 +17,10 @@ namespace vnect {
 //   adds;
 // * the RootFilter's measurement noise from (20, 500) mm to (50, 1500) mm (x/y, depth): the
 //   network's root scatters more than the synthetic one.
-// Tuned on BlazePose full and lite on the shared walking video (docs/run.md: jitter 3.4–3.7x
-// below the raw network output, about half a frame more lag than the defaults).
+// Tuned on BlazePose full and lite on the shared walking video (docs/run.md: jitter 3.4–3.8x
+// below the raw network output, about half a frame more lag than the defaults). Every filter
+// parameter is set explicitly, so re-tuning the tracker's defaults does not change `vnect run`;
+// the fitter's weights are the fitter's defaults.
 SkeletonTrackerOptions CnnTrackerOptions();
 
 }  // namespace vnect
