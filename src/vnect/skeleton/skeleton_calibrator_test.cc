@@ -1,5 +1,6 @@
 #include "vnect/skeleton/skeleton_calibrator.h"
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -59,6 +60,48 @@ TEST(SkeletonCalibrator, RecoversTheSubjectsProportionsFromNoisyFrames) {
   EXPECT_NEAR((calibrated.rest_offset(kRightShoulder) - calibrated.rest_offset(kLeftShoulder)).norm(),
               380.0, 20.0);
   EXPECT_LT(calibrated.rest_offset(kRightShoulder).x(), 0.0);
+}
+
+TEST(SkeletonCalibrator, KeepsTheLengthsOfFastTurningBones) {
+  // A back flip: the whole body turns once about the x axis within a second, with the angular speed
+  // ramping up to about 0.4 rad per frame at 30 Hz and down again, while the forearms and shins swing
+  // fast. A rigid turn does not change a bone's length, so neither may the estimate; projecting each
+  // bone onto its direction a few frames away (the previous estimator) came out 17 % short in all
+  // here, the shins by half.
+  const Skeleton subject = Skeleton::Default(1800.0).value();
+  SkeletonCalibrator calibrator(Skeleton::Default().value());
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::array<bool, kNumJoints> present;
+  present.fill(true);
+  for (int frame = 0; frame < 60; ++frame) {
+    const double t = std::clamp((frame - 15) / 30.0, 0.0, 1.0);
+    const double flip = 2.0 * M_PI * t * t * (3.0 - 2.0 * t);  // Smoothstep: 0 -> 2π.
+    const double swing = 1.2 * std::sin(2.0 * M_PI * 2.5 * frame / 30.0);
+    JointRotations r = IdentityRotations();
+    r[kPelvis] = ExpSO3(Eigen::Vector3d(flip, 0.0, 0.0));
+    for (Joint j : {kRightElbow, kLeftElbow, kRightKnee, kLeftKnee}) {
+      r[j] = ExpSO3(Eigen::Vector3d(swing, 0.3 * swing, 0.0));
+    }
+    // Root-relative, as P^L is: the pelvis is exactly 0, every other joint is noisy.
+    Joints3D p = ForwardKinematics(subject, r, Eigen::Vector3d::Zero());
+    for (int j = 0; j < kNumJoints; ++j) {
+      if (j != kRootJoint) p[j] += Eigen::Vector3d(25 * noise(rng), 25 * noise(rng), 50 * noise(rng));
+    }
+    calibrator.Add(p, present);
+  }
+  const Skeleton calibrated = calibrator.Build().value();
+  double calibrated_sum = 0.0, subject_sum = 0.0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (j == kRootJoint || Children().count[kJointParent[j]] != 1) continue;
+    // Hands and toes are shorter than the noise: looser.
+    const double tolerance = subject.bone_length_mm(j) < 200.0 ? 0.3 : 0.08;
+    EXPECT_NEAR(calibrated.bone_length_mm(j) / subject.bone_length_mm(j), 1.0, tolerance) << kJointName[j];
+    calibrated_sum += calibrated.bone_length_mm(j);
+    subject_sum += subject.bone_length_mm(j);
+  }
+  // The overall size sets the depth the fit puts the body at: within 2 %.
+  EXPECT_NEAR(calibrated_sum / subject_sum, 1.0, 0.02);
 }
 
 TEST(SkeletonCalibrator, KeepsUnseenBonesAndFailsWithoutFrames) {
