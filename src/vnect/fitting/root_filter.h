@@ -17,9 +17,12 @@ struct RootFilterOptions {
   double acceleration_sigma = 3000.0;
   // Noise of the fitted root per frame, mm; > 0. x and y are pinned by the image (a pixel is a
   // few mm at 4 m); the depth z only through the person's apparent size, so its per-frame fit
-  // scatters by a few hundred mm on the synthetic data and is weighted that much less.
+  // scatters by a hundred mm or more on the synthetic data and is weighted that much less (500 mm
+  // while the calibrated skeleton was biased small and the per-frame depth worse than raw; 300
+  // since, tuned on the table of docs/fitting.md: 200 and 300 hold on 36 of 37 clips, 100 and
+  // 500 give a lower worst acceleration ratio or one more failing clip).
   double measurement_sigma_xy_mm = 20.0;
-  double measurement_sigma_z_mm = 500.0;
+  double measurement_sigma_z_mm = 300.0;
   // Standard deviation of the velocity before the second frame, mm/s (a brisk walk); > 0.
   double initial_velocity_sigma_mm_per_s = 2000.0;
 

@@ -135,6 +135,7 @@ Status SkeletonTracker::CalibrateFrom(std::span<const Observation> observations)
   }
   VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(calibrator));
   calibrator_.reset();  // An explicit calibration replaces the streaming one.
+  skeleton_has_observed_scale_ = options_.calibration_keeps_observed_scale;
   return UseSkeleton(calibrated);
 }
 
@@ -170,16 +171,19 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
       VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(*calibrator_));
       calibrator_.reset();
       skeleton_ = calibrated;
+      skeleton_has_observed_scale_ = options_.calibration_keeps_observed_scale;
       fitter_->SetSkeleton(calibrated);
       global_filter_.Reset();
       root_filter_.Reset();
     }
   }
 
-  // Retargeting, then the fit.
+  // Retargeting (unless the skeleton was calibrated from P^L at its own scale), then the fit.
   fitting::FitTarget target;
-  std::array<bool, kNumJoints> retargeted;
-  target.joints_3d_mm = fitting::Retarget(skeleton_, local, present, &retargeted);
+  std::array<bool, kNumJoints> retargeted = present;
+  target.joints_3d_mm = skeleton_has_observed_scale_
+                            ? local
+                            : fitting::Retarget(skeleton_, local, present, &retargeted);
   for (int j = 0; j < kNumJoints; ++j) {
     const double confidence = present[j] ? observation.keypoints_2d[j].confidence : 0.0;
     target.keypoints_px[j] = camera_->UndistortPixel(keypoints[j].px);

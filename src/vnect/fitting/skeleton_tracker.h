@@ -33,7 +33,7 @@ struct SkeletonTrackerOptions {
   int calibration_frames = 0;
   // Calibrated skeletons keep P^L's own metric scale (true: for estimators that predict metric
   // 3D, and for `vnect synth`), or are rescaled to person_height_mm (false: for height-normalised
-  // predictions such as VNect's, §3).
+  // predictions such as VNect's, §3). At P^L's own scale, E_IK uses P^L as it is, not retargeted.
   bool calibration_keeps_observed_scale = true;
   // 1-Euro filters (§4.2): (f_cmin Hz, β) = (1.7, 0.3) on K_t, (0.8, 0.4) on P^L_t, (20, 0.4) on
   // P^G_t. β depends on the signal's unit, which the paper does not state. K_t is in pixels, β per
@@ -102,6 +102,12 @@ class SkeletonTracker {
   Joints3DFilter global_filter_;
   fitting::RootFilter root_filter_;
   std::optional<SkeletonCalibrator> calibrator_;  // While streaming calibration runs.
+  // The skeleton was calibrated from P^L at P^L's own scale: E_IK then uses P^L as it is.
+  // Retargeting P^L to the bone lengths takes each bone's direction from noisy positions, and a
+  // chain of noisy directions is shorter end to end than the true chain (E cos(error) < 1): the
+  // fitted body came out 2-3 % too compact and was placed that much too close. Retargeting stays
+  // for skeletons of another scale (default proportions, a given person height).
+  bool skeleton_has_observed_scale_ = false;
   bool has_previous_ = false;
   int64_t previous_timestamp_us_ = 0;
   fitting::FitSummary last_summary_;
