@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
@@ -25,6 +27,15 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kVideo = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
+
+// A fresh folder of this process's own: several checkouts' test runs share /tmp, and one run
+// clearing the folder while another writes its outputs there fails both.
+fs::path FreshTestDir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
 
 // Jitter as docs/run.md defines it: the mean, over consecutive frame triples and the 14
 // evaluation joints, of |p_{t+1} − 2 p_t + p_{t−1}| in mm (the second difference: acceleration
@@ -165,9 +176,7 @@ void Print(const char* name, const Steadiness& s, const Steadiness& raw) {
 }
 
 TEST(RunJob, TracksTheSharedVideoSteadily) {
-  fs::path dir = fs::temp_directory_path() / "vnect_run_job_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = FreshTestDir("vnect_run_job_test");
   RunJobOptions options;
   options.input = kVideo;
   options.model = "full";
@@ -265,13 +274,12 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   ASSERT_TRUE(poses.ok()) << poses.status().ToString();
   EXPECT_EQ(static_cast<int64_t>(poses->size()), summary.frames);
   EXPECT_TRUE(fs::exists(options.bvh_path));
+  fs::remove_all(dir);
 }
 
 TEST(RunJob, PersonWhoLeavesIsUntrackedAndRecoveredOnReturn) {
   // The shared video's frames 0–29, then 15 empty (white) frames, then frames 30–59.
-  fs::path dir = fs::temp_directory_path() / "vnect_run_job_test_leave";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = FreshTestDir("vnect_run_job_test_leave");
   const std::string clip = (dir / "leave_and_return.avi").string();
   {
     auto source = OpenFrameSource(kVideo, {});
@@ -303,6 +311,7 @@ TEST(RunJob, PersonWhoLeavesIsUntrackedAndRecoveredOnReturn) {
   for (int i = 45; i < 75; ++i) EXPECT_NE(states[i], TrackingState::kUntracked) << i;
   EXPECT_EQ(summary.losses, 1);
   EXPECT_EQ(summary.tracked_frames, 60);
+  fs::remove_all(dir);
 }
 
 }  // namespace
