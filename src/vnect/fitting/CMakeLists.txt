@@ -8,6 +8,11 @@ vnect_test(fitting_test
           skeleton_fitter_test.cc skeleton_tracker_test.cc root_filter_test.cc
   DEPS vnect_fitting)
 
+# On the shared motion-capture clips (synthesised observations).
+vnect_test(fitting_clip_test
+  SOURCES skeleton_tracker_clip_test.cc
+  DEPS vnect_fitting vnect_eval vnect_io)
+
 vnect_benchmark(skeleton_tracker_benchmark
   SOURCES skeleton_tracker_benchmark.cc
   DEPS vnect_fitting vnect_eval vnect_io)

@@ -1,0 +1,52 @@
+// The tracker on real motion capture that once failed (../shared/data, docs/fitting.md "What still
+// fails"): `vnect synth`'s default noise, calibrated from the first 100 frames as `vnect fit` does.
+#include <algorithm>
+#include <span>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "vnect/eval/synthetic_observations.h"
+#include "vnect/fitting/skeleton_tracker.h"
+#include "vnect/io/mocap_clip.h"
+#include "vnect/skeleton/kinematics.h"
+
+namespace vnect {
+namespace {
+
+// Sum of the one-child bones' lengths (the size that sets the fitted depth) over that of the truth
+// (whose one-child bones are rigid in these rigs).
+double CalibratedSizeOverTruth(const Skeleton& skeleton, const SkeletonPose& truth) {
+  double calibrated = 0.0, real = 0.0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (j == kRootJoint || Children().count[kJointParent[j]] != 1) continue;
+    calibrated += skeleton.bone_length_mm(j);
+    real += (truth.joints_3d_global_mm[j] - truth.joints_3d_global_mm[kJointParent[j]]).norm();
+  }
+  return calibrated / real;
+}
+
+TEST(SkeletonTrackerOnClips, BackFlipKeepsItsSizeAndNeverReinitialises) {
+  // Upside down within a second. The previous calibration (bones projected onto their direction a
+  // few frames away) made the one-child bones 23 % short in all (size 0.775), and the fit fell back
+  // to the closed-form initialisation at frames 1, 4 and 8.
+  auto clip = LoadMocapClip(std::string(VNECT_DATA_DIR) + "/bvh/more/mass_origin_unstated/backflip.bvh");
+  ASSERT_TRUE(clip.ok()) << clip.status().ToString();
+  auto sequence = Synthesize(*clip, SynthOptions());
+  ASSERT_TRUE(sequence.ok()) << sequence.status().ToString();
+  SkeletonTrackerOptions options;
+  options.camera = sequence->camera;
+  auto tracker = SkeletonTracker::Create(options).value();
+  const size_t calibration = std::min<size_t>(100, sequence->observations.size());
+  ASSERT_TRUE(tracker->CalibrateFrom(std::span(sequence->observations).first(calibration)).ok());
+  EXPECT_NEAR(CalibratedSizeOverTruth(tracker->skeleton(), sequence->truth.front()), 1.0, 0.03);
+  for (const Observation& o : sequence->observations) {
+    auto pose = tracker->Process(o);
+    ASSERT_TRUE(pose.ok()) << pose.status().ToString();
+    EXPECT_FALSE(tracker->last_fit_summary().reinitialized)
+        << "frame " << o.frame << ": " << tracker->last_fit_summary().BriefReport();
+  }
+}
+
+}  // namespace
+}  // namespace vnect
