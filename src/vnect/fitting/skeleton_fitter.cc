@@ -4,6 +4,7 @@
 
 #include "vnect/core/stopwatch.h"
 #include "vnect/fitting/root_solver.h"
+#include "vnect/geometry/rotation.h"
 
 namespace vnect::fitting {
 
@@ -21,6 +22,10 @@ Status SkeletonFitterOptions::Validate() const {
     return InvalidArgumentError("fitter robust scales must be >= 0");
   }
   if (max_iterations <= 0) return InvalidArgumentError("fitter max_iterations must be > 0");
+  const double fraction = warm_start_angular_velocity_fraction;
+  if (!(fraction >= 0.0 && fraction <= 1.0)) {
+    return InvalidArgumentError("fitter warm_start_angular_velocity_fraction must be in [0, 1]");
+  }
   if (!(function_tolerance > 0.0)) {
     return InvalidArgumentError("fitter function_tolerance must be > 0");
   }
@@ -147,6 +152,18 @@ StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timesta
   return result;
 }
 
+JointRotations SkeletonFitter::PredictedRotations(double dt_ratio) const {
+  if (previous_dt_us_ <= 0) return previous_rotations_;
+  JointRotations predicted = previous_rotations_;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const Eigen::Vector3d step =
+        LogSO3(before_previous_rotations_[j].transpose() * previous_rotations_[j]);
+    predicted[j] = previous_rotations_[j] *
+                   ExpSO3(options_.warm_start_angular_velocity_fraction * dt_ratio * step);
+  }
+  return predicted;
+}
+
 StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   FitSummary summary;
   const int64_t dt_us = timestamp_us - previous_timestamp_us_;
@@ -165,7 +182,7 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   } else {
     temporal_.dt_ratio =
         previous_dt_us_ > 0 ? static_cast<double>(dt_us) / static_cast<double>(previous_dt_us_) : 1.0;
-    model_.SetReference(previous_rotations_);
+    model_.SetReference(PredictedRotations(temporal_.dt_ratio));
     x_.tail<3 * kNumRotatedJoints>().setZero();  // x_'s root is the previous frame's.
   }
 
@@ -206,6 +223,7 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   temporal_.has_previous = true;
   has_previous_ = true;
   previous_timestamp_us_ = timestamp_us;
+  before_previous_rotations_ = previous_rotations_;
   previous_rotations_ = result.rotations;
   result.summary = summary;
   return result;

@@ -50,6 +50,12 @@ struct SkeletonFitterOptions {
   // Levenberg–Marquardt iterations per frame; > 0. Warm-started frames converge in a few; on the
   // shared clips 5 and 10 give the same accuracy (docs/fitting.md) and 5 halves the time.
   int max_iterations = 5;
+  // The warm start (and the rotation prior's reference) turns each joint on from θ_t−1 by this
+  // fraction of its last frame-to-frame rotation (a damped constant angular velocity); 0 starts
+  // from θ_t−1. [0, 1]. From θ_t−1, 5 iterations did not catch up with a back flip's turn (warm
+  // solve beyond max_mean_reprojection_px at frame 9, closed-form restart); the full step carries
+  // the noise of the last two solves on, and 0.5 kept every clip's margin (docs/fitting.md).
+  double warm_start_angular_velocity_fraction = 0.5;
   // Relative cost decrease below which a solve stops (Ceres' function_tolerance); > 0.
   double function_tolerance = 1e-7;
   // Tracking-failure detection: a warm-started solve whose mean re-projection error over the
@@ -119,6 +125,9 @@ class SkeletonFitter {
                  const SkeletonFitterOptions& options);
   // One solve from the current state (warm or closed-form start).
   StatusOr<FitResult> Solve(int64_t timestamp_us);
+  // The warm start: θ_t−1 turned on by warm_start_angular_velocity_fraction of each joint's last
+  // frame-to-frame rotation, scaled by Δt_t / Δt_t−1; θ_t−1 itself until two frames are fitted.
+  JointRotations PredictedRotations(double dt_ratio) const;
   // Weighted energy of terms at x_.
   double TermCost(const ceres::CostFunction& term);
   template <typename Term>
@@ -143,6 +152,8 @@ class SkeletonFitter {
   int64_t previous_timestamp_us_ = 0;
   int64_t previous_dt_us_ = 0;  // 0 until two frames have been fitted.
   JointRotations previous_rotations_;
+  // θ_t−2, for the constant-angular-velocity warm start; valid once previous_dt_us_ > 0.
+  JointRotations before_previous_rotations_;
 };
 
 }  // namespace vnect::fitting

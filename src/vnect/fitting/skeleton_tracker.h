@@ -39,12 +39,16 @@ struct SkeletonTrackerOptions {
   // P^G_t. β depends on the signal's unit, which the paper does not state. K_t is in pixels, β per
   // px/s. The 3D signals are in mm; per mm/s, β = 0.4 lifts the cutoff above 100 Hz at any limb
   // speed (no filtering), per m/s (β/1000 here) the P^L filter lags so much that the fit is worse
-  // than its input. P^G keeps 0.4 per m/s; P^L uses 2 per m/s and f_cmin 2 Hz, tuned on
-  // `vnect synth` data (docs/fitting.md). The P^G filter acts on the root-relative pose only;
-  // the root d goes through root_filter (a constant-velocity Kalman filter) instead, since a
-  // low-pass on the weakly observed depth trails a person walking towards the camera.
-  OneEuroOptions keypoints_filter{.min_cutoff_hz = 1.7, .beta = 0.3};
-  OneEuroOptions local_filter{.min_cutoff_hz = 2.0, .beta = 2e-3};
+  // than its input. P^G keeps 0.4 per m/s; P^L uses 4 per m/s and f_cmin 2 Hz, tuned on
+  // `vnect synth` data (docs/fitting.md). The speed that opens the K and P^L filters is
+  // low-passed at 10 Hz, not the reference's 1 Hz: at 1 Hz it reaches a sudden whole-body motion's
+  // speed with a time constant of 160 ms (5 frames at 30 fps), so a back flip's turn was half over
+  // before the filters opened and its real acceleration was smoothed away. The P^G filter acts on
+  // the root-relative pose only; the root d goes through root_filter (a constant-velocity Kalman
+  // filter) instead, since a low-pass on the weakly observed depth trails a person walking towards
+  // the camera.
+  OneEuroOptions keypoints_filter{.min_cutoff_hz = 1.7, .beta = 0.3, .d_cutoff_hz = 10.0};
+  OneEuroOptions local_filter{.min_cutoff_hz = 2.0, .beta = 4e-3, .d_cutoff_hz = 10.0};
   OneEuroOptions global_filter{.min_cutoff_hz = 20.0, .beta = 0.4e-3};
   fitting::RootFilterOptions root_filter;
   // A frame with fewer joints of confidence > 0 has no person: it outputs an untracked pose and

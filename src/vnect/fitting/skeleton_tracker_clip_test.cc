@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "vnect/eval/metrics.h"
 #include "vnect/eval/synthetic_observations.h"
+#include "vnect/fitting/raw_baseline.h"
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/io/mocap_clip.h"
 #include "vnect/skeleton/kinematics.h"
@@ -46,6 +49,36 @@ TEST(SkeletonTrackerOnClips, BackFlipKeepsItsSizeAndNeverReinitialises) {
     EXPECT_FALSE(tracker->last_fit_summary().reinitialized)
         << "frame " << o.frame << ": " << tracker->last_fit_summary().BriefReport();
   }
+}
+
+TEST(SkeletonTrackerOnClips, BackFlipFollowsTheTurnsAccelerationAndBeatsRawThreefold) {
+  // Issue 2's criteria on the clip that failed last: the 1-Euro filters on K and P^L estimated the
+  // speed that opens them through a 1 Hz low-pass, which reached the flip's speed about 5 frames
+  // late, so the output smoothed away the turn's real acceleration (2.5x below raw, PCK@150 0.874
+  // vs 0.950 raw). With faster filters the fit needs the damped constant-angular-velocity warm
+  // start to keep up with the turn (the first test: no closed-form restart).
+  auto clip = LoadMocapClip(std::string(VNECT_DATA_DIR) + "/bvh/more/mass_origin_unstated/backflip.bvh");
+  ASSERT_TRUE(clip.ok()) << clip.status().ToString();
+  auto sequence = Synthesize(*clip, SynthOptions());
+  ASSERT_TRUE(sequence.ok()) << sequence.status().ToString();
+  SkeletonTrackerOptions options;
+  options.camera = sequence->camera;
+  auto tracker = SkeletonTracker::Create(options).value();
+  const size_t calibration = std::min<size_t>(100, sequence->observations.size());
+  ASSERT_TRUE(tracker->CalibrateFrom(std::span(sequence->observations).first(calibration)).ok());
+  std::vector<SkeletonPose> raw, fitted;
+  for (const Observation& o : sequence->observations) {
+    raw.push_back(fitting::RawPoseFromObservation(sequence->camera, o));
+    auto pose = tracker->Process(o);
+    ASSERT_TRUE(pose.ok()) << pose.status().ToString();
+    fitted.push_back(*pose);
+  }
+  const SequenceMetrics r = EvaluateSequence(raw, sequence->truth).value();
+  const SequenceMetrics f = EvaluateSequence(fitted, sequence->truth).value();
+  EXPECT_GE(r.accel_error_mm_per_frame2, 3.0 * f.accel_error_mm_per_frame2)
+      << "raw " << r.accel_error_mm_per_frame2 << " fitted " << f.accel_error_mm_per_frame2;
+  EXPECT_LT(f.mpjpe_mm, r.mpjpe_mm);
+  EXPECT_GT(f.pck, r.pck);
 }
 
 }  // namespace
