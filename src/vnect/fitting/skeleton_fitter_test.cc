@@ -1,9 +1,13 @@
 #include "vnect/fitting/skeleton_fitter.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "vnect/fitting/retarget.h"
 #include "vnect/fitting/test_util.h"
+#include "vnect/geometry/rotation.h"
+#include "vnect/skeleton/kinematics.h"
 
 namespace vnect::fitting {
 namespace {
@@ -118,6 +122,44 @@ TEST(SkeletonFitter, FailsWithoutKeypointsAndRecovers) {
   EXPECT_TRUE(result->summary.initialized);
 }
 
+// Mean joint error over a person spinning about the vertical at 1.5 turns per second (18° per
+// frame, a back flip's rate), observed exactly, with one LM iteration per frame.
+double SpinErrorMm(double warm_start_fraction) {
+  const Skeleton skeleton = Skeleton::Default().value();
+  const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, 1280, 720).value();
+  SkeletonFitterOptions options;
+  options.max_iterations = 1;
+  options.warm_start_angular_velocity_fraction = warm_start_fraction;
+  auto fitter = SkeletonFitter::Create(skeleton, camera, options).value();
+  std::mt19937 rng(4);
+  double sum = 0.0;
+  int n = 0;
+  for (int frame = 0; frame < 20; ++frame) {
+    JointRotations rotations = IdentityRotations();
+    rotations[kRootJoint] = ExpSO3(Eigen::Vector3d(0.0, frame * 3.0 * M_PI / 30.0, 0.0));
+    const Joints3D truth =
+        ForwardKinematics(skeleton, rotations, Eigen::Vector3d(0.0, 0.0, 4000.0));
+    const Observation o = testing::MakeObservation(camera, truth, frame, frame * 33'333, 0, 0, rng);
+    auto result = fitter->Fit(TargetFrom(o, skeleton), o.timestamp_us);
+    EXPECT_TRUE(result.ok()) << result.status().ToString();
+    if (!result.ok() || frame < 3) continue;
+    for (int j = 0; j < kNumJoints; ++j) sum += (result->joints_3d_global_mm[j] - truth[j]).norm();
+    n += kNumJoints;
+  }
+  return sum / n;
+}
+
+TEST(SkeletonFitter, WarmStartFromTheLastAngularVelocityFollowsAFastTurn) {
+  // From θ_t−1, a few iterations per frame trail a whole-body turn (the back flip restarted from
+  // closed form mid-turn); turned on by the last frame-to-frame rotation, the start is near.
+  const double from_previous = SpinErrorMm(0.0);
+  const double damped = SpinErrorMm(0.5);
+  // Measured: 23.8 mm from θ_t−1 (the previous warm start), 7.3 with half the last step (the
+  // default), 0.05 with the full step (which on noisy input carries the noise on).
+  EXPECT_LT(damped, 0.5 * from_previous);
+  EXPECT_LT(SpinErrorMm(1.0), 1.0);
+}
+
 TEST(SkeletonFitterOptions, RejectsBadValues) {
   SkeletonFitterOptions options;
   EXPECT_TRUE(options.Validate().ok());
@@ -125,6 +167,11 @@ TEST(SkeletonFitterOptions, RejectsBadValues) {
   EXPECT_FALSE(options.Validate().ok());
   options = {};
   options.max_iterations = 0;
+  EXPECT_FALSE(options.Validate().ok());
+  options = {};
+  options.warm_start_angular_velocity_fraction = 1.5;
+  EXPECT_FALSE(options.Validate().ok());
+  options.warm_start_angular_velocity_fraction = -0.1;
   EXPECT_FALSE(options.Validate().ok());
 }
 
