@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The back end against the raw per-frame baseline on every shared mocap clip (issue 2's "must
 # show"): for each BVH under ../shared/data/bvh, `vnect synth` (default noise) -> `vnect fit` and
-# `vnect fit --raw` -> `vnect eval --json`, then a markdown table put into docs/fitting.md between
+# `vnect fit --raw` -> `vnect eval --json`, then a markdown table put into README.md between
 # the backend-table markers (or printed with --print).
 # Usage: bash scripts/backend_table.sh [--print]   (env: VNECT=build/apps/vnect/vnect, DATA=../shared/data)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VNECT=${VNECT:-build/apps/vnect/vnect}
 DATA=${DATA:-../shared/data}
-DOC=docs/fitting.md
+DOC=README.md
 [ -x "$VNECT" ] || { echo "backend_table.sh: no vnect binary at $VNECT (build first)" >&2; exit 1; }
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
