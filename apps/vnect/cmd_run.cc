@@ -114,6 +114,11 @@ int RunRun(int argc, char** argv) {
   app.add_option("--fps", options.source.fallback_fps,
                  "frame rate of image sequences (and of videos that state none)")
       ->capture_default_str();
+  std::string smoothing = "smooth";
+  app.add_option("--smoothing", smoothing,
+                 "smooth (default: jitter >= 3x below the raw network output, ~1.6 frames of lag) "
+                 "or responsive (~0.6 frames of lag, about 2x steadier than raw)")
+      ->capture_default_str();
   app.add_flag("--realtime", options.source.realtime,
                "play a file or image sequence at its frame rate, dropping frames when behind "
                "(as a camera would), e.g. to replay a recording into --vmc or --websocket");
@@ -125,6 +130,12 @@ int RunRun(int argc, char** argv) {
     return app.exit(e);
   }
 
+  auto parsed_smoothing = ParseSmoothing(smoothing);
+  if (!parsed_smoothing.ok()) {
+    std::fprintf(stderr, "vnect run: %s\n", parsed_smoothing.status().ToString().c_str());
+    return 2;
+  }
+  options.smoothing = *parsed_smoothing;
   if (!vmc_address.empty()) {
     auto vmc = ParseVmcAddress(vmc_address);
     if (!vmc.ok()) {

@@ -2,8 +2,15 @@
 
 namespace vnect {
 
-SkeletonTrackerOptions CnnTrackerOptions() {
+StatusOr<Smoothing> ParseSmoothing(const std::string& name) {
+  if (name == "smooth") return Smoothing::kSmooth;
+  if (name == "responsive") return Smoothing::kResponsive;
+  return InvalidArgumentError("--smoothing must be 'smooth' or 'responsive', not '" + name + "'");
+}
+
+SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   SkeletonTrackerOptions options;
+  if (smoothing == Smoothing::kResponsive) return options;
   // Every filter is set here, also where the value equals today's tracker default: they were
   // tuned together on network output, and a re-tuning of the defaults on `vnect synth` data
   // must not move them. β is per unit of the signal: px/s for K_t, mm/s for the 3D signals.

@@ -92,6 +92,7 @@ TEST(VnectRun, BadOptions) {
                         "/no/such/cam.yml");
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --model vnect:/no/such/desc.json"),
                         "/no/such/desc.json");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --smoothing heavy"), "'responsive'");
 }
 
 TEST(VnectRun, WritesEveryOutputForAShortRun) {

@@ -69,7 +69,7 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
 
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<PoseRegressor> regressor,
                          CreatePoseRegressor(options.model, options.regressor));
-  SkeletonTrackerOptions tracker_options = CnnTrackerOptions();
+  SkeletonTrackerOptions tracker_options = CnnTrackerOptions(options.smoothing);
   tracker_options.camera = camera;
   tracker_options.person_height_mm = options.person_height_mm;
   tracker_options.calibration_frames = options.calibration_frames;

@@ -8,6 +8,7 @@
 
 #include "vnect/core/status.h"
 #include "vnect/io/atomic_output_file.h"
+#include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/pipeline/pipeline.h"
 #include "vnect/pipeline/regressor_factory.h"
 #include "vnect/pipeline/run_outputs.h"
@@ -34,6 +35,8 @@ struct RunJobOptions {
   double person_height_mm = 1700.0;
   // Bone lengths averaged over this many first tracked frames; 0 = default proportions.
   int calibration_frames = 0;
+  // Steadiness against latency of the back end's filters (cnn_tracker_options.h).
+  Smoothing smoothing = Smoothing::kSmooth;
   // BVH of the whole run; empty = none.
   std::string bvh_path;
   RunOutputsOptions outputs;

@@ -19,6 +19,7 @@
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/video/frame_source.h"
 
 namespace vnect {
@@ -229,9 +230,9 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   EXPECT_EQ(summary.tracked_frames, summary.frames);
   EXPECT_EQ(summary.dropped_frames, 0);
 
-  // The same observations through SkeletonTracker's own defaults (tuned on `vnect synth`), for
-  // what CnnTrackerOptions() gains and costs.
-  SkeletonTrackerOptions default_options;
+  // The same observations through `--smoothing responsive` (SkeletonTracker's own defaults,
+  // tuned on `vnect synth`), for what the default `smooth` gains and costs.
+  SkeletonTrackerOptions default_options = CnnTrackerOptions(Smoothing::kResponsive);
   default_options.camera = *camera;
   default_options.person_height_mm = options.person_height_mm;
   auto tracker = SkeletonTracker::Create(default_options);
@@ -252,8 +253,8 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
               "err vs smoothed raw local, global | dist to smoothed raw local global | lag local "
               "global\n");
   Print("raw per-frame", raw, raw);
-  Print("SkeletonTracker defaults", defaults, raw);
-  Print("vnect run (CnnTrackerOptions)", fitted, raw);
+  Print("--smoothing responsive", defaults, raw);
+  Print("--smoothing smooth (default)", fitted, raw);
 
   // Issue 4: at least 3x less jitter than the raw per-frame output, on every measure (measured
   // 3.4-3.8x, docs/run.md; the margin covers decoder and model numerics).
@@ -269,6 +270,9 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   EXPECT_LT(fitted.global_lag, 2.0);
   EXPECT_LT(fitted.local_distance, defaults.local_distance + 5.0);
   EXPECT_LT(fitted.global_distance, defaults.global_distance + 5.0);
+  // What `responsive` is for: clearly less lag than `smooth` (measured 0.6 against 1.6 frames).
+  EXPECT_LT(defaults.local_lag, fitted.local_lag - 0.5);
+  EXPECT_LT(defaults.global_lag, fitted.global_lag - 0.5);
 
   auto poses = ReadPoses(options.outputs.json_path);
   ASSERT_TRUE(poses.ok()) << poses.status().ToString();
