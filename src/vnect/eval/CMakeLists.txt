@@ -9,7 +9,7 @@ vnect_test(eval_test
 # `vnect synth` and `vnect eval` as a user runs them.
 vnect_test(synth_eval_command_test
   SOURCES synth_eval_command_test.cc
-  DEPS nlohmann_json::nlohmann_json)
+  DEPS vnect_core nlohmann_json::nlohmann_json)
 if(TARGET synth_eval_command_test)
   add_dependencies(synth_eval_command_test vnect)
 endif()

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "vnect/core/testing/temp_dir.h"
+
 namespace vnect {
 namespace {
 
@@ -39,12 +41,7 @@ CommandResult Vnect(const std::string& args) {
   return result;
 }
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vnect_synth_eval_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testing::FreshTempDir("synth_eval_test", name); }
 
 std::string Slurp(const fs::path& path) {
   std::ifstream in(path);

@@ -13,6 +13,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "vnect/core/testing/command_runner.h"
+#include "vnect/core/testing/temp_dir.h"
 
 namespace vnect {
 namespace {
@@ -28,12 +29,7 @@ CommandResult RunVnect(const std::string& args) {
   return testing::RunCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + kVnect + " run " + args);
 }
 
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("vnect_run_command_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testing::FreshTempDir("run_command_test", name); }
 
 // A bad run: non-zero exit, the expected words in the message, and no frame processed.
 void ExpectFailsBeforeWork(const CommandResult& result, const std::string& words) {

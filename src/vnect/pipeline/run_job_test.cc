@@ -10,11 +10,10 @@
 #include <filesystem>
 #include <vector>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include "vnect/core/testing/temp_dir.h"
 #include "vnect/fitting/root_solver.h"
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
@@ -28,15 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kVideo = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
-
-// A fresh folder of this process's own: several checkouts' test runs share /tmp, and one run
-// clearing the folder while another writes its outputs there fails both.
-fs::path FreshTestDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // Jitter as docs/run.md defines it: the mean, over consecutive frame triples and the 14
 // evaluation joints, of |p_{t+1} − 2 p_t + p_{t−1}| in mm (the second difference: acceleration
@@ -177,7 +167,7 @@ void Print(const char* name, const Steadiness& s, const Steadiness& raw) {
 }
 
 TEST(RunJob, TracksTheSharedVideoSteadily) {
-  const fs::path dir = FreshTestDir("vnect_run_job_test");
+  const fs::path dir = testing::FreshTempDir("run_job_test", "video");
   RunJobOptions options;
   options.input = kVideo;
   options.model = "full";
@@ -283,7 +273,7 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
 
 TEST(RunJob, PersonWhoLeavesIsUntrackedAndRecoveredOnReturn) {
   // The shared video's frames 0–29, then 15 empty (white) frames, then frames 30–59.
-  const fs::path dir = FreshTestDir("vnect_run_job_test_leave");
+  const fs::path dir = testing::FreshTempDir("run_job_test", "leave");
   const std::string clip = (dir / "leave_and_return.avi").string();
   {
     auto source = OpenFrameSource(kVideo, {});

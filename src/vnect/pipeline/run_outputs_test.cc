@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vnect/core/testing/temp_dir.h"
 #include "vnect/io/pose_jsonl.h"
 #include "vnect/video/frame_source.h"
 
@@ -13,12 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("vnect_outputs_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testing::FreshTempDir("outputs_test", name); }
 
 const cv::Matx33d kCamera(500, 0, 80, 0, 500, 60, 0, 0, 1);
 

@@ -11,6 +11,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "vnect/core/testing/temp_dir.h"
+
 namespace vnect {
 namespace {
 
@@ -20,12 +22,7 @@ const std::string kVideo = std::string(VNECT_DATA_DIR) + "/video/single_person_w
 const std::string kImages = std::string(VNECT_DATA_DIR) + "/images";
 
 // A fresh, empty folder for one test.
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("vnect_video_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testing::FreshTempDir("video_test", name); }
 
 std::vector<Frame> ReadAll(FrameSource& source) {
   std::vector<Frame> frames;

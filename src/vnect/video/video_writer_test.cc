@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vnect/core/testing/temp_dir.h"
 #include "vnect/video/frame_source.h"
 
 namespace vnect {
@@ -11,12 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("vnect_writer_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testing::FreshTempDir("writer_test", name); }
 
 TEST(VideoFileWriter, WritesAVideoThatReadsBack) {
   fs::path dir = TempDir("roundtrip");

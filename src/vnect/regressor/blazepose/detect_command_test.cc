@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vnect/core/testing/command_runner.h"
+#include "vnect/core/testing/temp_dir.h"
 #include "vnect/regressor/blazepose/mediapipe_reference.h"
 
 namespace vnect::blazepose {
@@ -28,12 +29,7 @@ CommandResult RunDetect(const std::string& args) {
   return vnect::testing::RunCommand(kVnect + " detect " + args);
 }
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vnect_detect_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return vnect::testing::FreshTempDir("detect_test", name); }
 
 nlohmann::json ReadJson(const fs::path& path) {
   std::ifstream file(path);
