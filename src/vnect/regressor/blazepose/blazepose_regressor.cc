@@ -26,11 +26,17 @@ std::string ShapeString(const std::vector<int>& shape) {
   return s + "]";
 }
 
-// The outputs the regressor reads. The landmark models' segmentation mask (Identity_2, a
-// full-resolution head) is not among them, so the engine does not compute it.
-const std::vector<std::string> kDetectorOutputs = {"Identity", "Identity_1"};
-const std::vector<std::string> kLandmarkOutputs = {"Identity", "Identity_1", "Identity_3",
-                                                   "Identity_4"};
+// The model outputs the regressor reads, by tensor name.
+constexpr char kDetectorBoxes[] = "Identity";
+constexpr char kDetectorScores[] = "Identity_1";
+constexpr char kLandmarks[] = "Identity";
+constexpr char kPoseFlag[] = "Identity_1";
+constexpr char kHeatmap[] = "Identity_3";
+constexpr char kWorldLandmarks[] = "Identity_4";
+// Only these are computed: the landmark models' segmentation mask (Identity_2, a full-resolution
+// head that is over half of lite's time) is not read, so the engine skips it.
+const std::vector<std::string> kDetectorOutputs = {kDetectorBoxes, kDetectorScores};
+const std::vector<std::string> kLandmarkOutputs = {kLandmarks, kPoseFlag, kHeatmap, kWorldLandmarks};
 
 StatusOr<std::unique_ptr<infer::Interpreter>> LoadModel(const std::string& path,
                                                         const std::vector<std::string>& outputs,
@@ -150,14 +156,14 @@ Status BlazePoseRegressor::ResolveOutputs() {
   VNECT_RETURN_IF_ERROR(CheckInput(*detector_, kDetectorInputSize, "pose_detection.tflite"));
   VNECT_RETURN_IF_ERROR(CheckInput(*landmarker_, kLandmarkInputSize, "the landmark model"));
   const size_t n = anchors_.size();
-  VNECT_ASSIGN_OR_RETURN(det_boxes_, OutputWithSize(*detector_, "Identity", n * 12, "detector"));
-  VNECT_ASSIGN_OR_RETURN(det_scores_, OutputWithSize(*detector_, "Identity_1", n, "detector"));
-  VNECT_ASSIGN_OR_RETURN(lm_landmarks_, OutputWithSize(*landmarker_, "Identity",
+  VNECT_ASSIGN_OR_RETURN(det_boxes_, OutputWithSize(*detector_, kDetectorBoxes, n * 12, "detector"));
+  VNECT_ASSIGN_OR_RETURN(det_scores_, OutputWithSize(*detector_, kDetectorScores, n, "detector"));
+  VNECT_ASSIGN_OR_RETURN(lm_landmarks_, OutputWithSize(*landmarker_, kLandmarks,
                                                        kNumModelLandmarks * 5, "landmark model"));
-  VNECT_ASSIGN_OR_RETURN(lm_flag_, OutputWithSize(*landmarker_, "Identity_1", 1, "landmark model"));
-  VNECT_ASSIGN_OR_RETURN(lm_heatmap_, OutputWithSize(*landmarker_, "Identity_3",
+  VNECT_ASSIGN_OR_RETURN(lm_flag_, OutputWithSize(*landmarker_, kPoseFlag, 1, "landmark model"));
+  VNECT_ASSIGN_OR_RETURN(lm_heatmap_, OutputWithSize(*landmarker_, kHeatmap,
                                                      kHeatmapSize * kHeatmapSize * kNumModelLandmarks, "landmark model"));
-  VNECT_ASSIGN_OR_RETURN(lm_world_, OutputWithSize(*landmarker_, "Identity_4",
+  VNECT_ASSIGN_OR_RETURN(lm_world_, OutputWithSize(*landmarker_, kWorldLandmarks,
                                                    kNumModelLandmarks * 3, "landmark model"));
   return OkStatus();
 }
