@@ -1,5 +1,5 @@
 vnect_module(core
-  SOURCES status.cc joints.cc
+  SOURCES status.cc joints.cc ground.cc
   PUBLIC_DEPS Eigen3::Eigen glog::glog)
 
 vnect_test(core_test

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "vnect/core/ground.h"
 #include "vnect/core/observation.h"
 
 namespace vnect {
@@ -31,6 +32,14 @@ struct SkeletonPose {
   // in camera space.
   std::array<Eigen::Quaterniond, kNumJoints> joint_rotations{};
   FitStats fit;
+  // Grounding (set by the tracker; absent for estimates that are not tracked, e.g. `fit --raw`).
+  // The frame's floor; truth files carry the true floor with state kGiven.
+  std::optional<GroundEstimate> ground;
+  // Which foot points are planted this frame (kFootJoints order).
+  std::optional<FootContacts> contacts;
+  // P^G in the floor frame once the floor is known (geometry/floor_frame.h: Y up, origin on the
+  // floor under the first tracked pelvis, X toward the camera's right), mm.
+  std::optional<Joints3D> joints_3d_world_mm;
   // Filled by `vnect run`, absent for `vnect fit`.
   std::optional<Keypoints2D> keypoints_2d;
   std::optional<BoundingBox> box;

@@ -21,6 +21,70 @@ std::string_view TrackingStateName(TrackingState state) {
   LOG(FATAL) << "unknown TrackingState " << static_cast<int>(state);
 }
 
+namespace {
+
+nlohmann::json GroundToJson(const GroundEstimate& ground) {
+  nlohmann::json out = {{"state", GroundStateName(ground.state)}};
+  if (ground.plane.has_value()) {
+    // 6 decimals: a unit normal to 1e-6 is a tilt below 1e-4 degrees.
+    out["normal"] = jsonl::VectorToJson<3>(ground.plane->normal, 6);
+    out["offset_mm"] = jsonl::Round(ground.plane->offset_mm);
+  } else {
+    out["normal"] = nullptr;
+    out["offset_mm"] = nullptr;
+  }
+  return out;
+}
+
+StatusOr<GroundEstimate> GroundFromJson(const nlohmann::json& value, const Location& where) {
+  if (!value.is_object()) return FieldError(where, "ground", "expected an object");
+  GroundEstimate ground;
+  const auto state = value.find("state");
+  if (state == value.end() || !state->is_string()) {
+    return FieldError(where, "ground.state", "expected \"estimating\", \"estimated\" or \"given\"");
+  }
+  const std::optional<GroundState> parsed = GroundStateFromName(state->get<std::string>());
+  if (!parsed.has_value()) {
+    return FieldError(where, "ground.state",
+                      "expected \"estimating\", \"estimated\" or \"given\", got " + state->dump());
+  }
+  ground.state = *parsed;
+  const auto normal = value.find("normal");
+  if (normal == value.end() || normal->is_null()) {
+    if (ground.state != GroundState::kEstimating) {
+      return FieldError(where, "ground.normal", "required unless the state is \"estimating\"");
+    }
+    return ground;
+  }
+  GroundPlane plane;
+  VNECT_ASSIGN_OR_RETURN(plane.normal, jsonl::GetVector<3>(*normal, "ground.normal", where));
+  if (std::abs(plane.normal.norm() - 1.0) > 1e-3) {
+    return FieldError(where, "ground.normal", "not a unit vector");
+  }
+  plane.normal.normalize();
+  if (!value.contains("offset_mm")) return FieldError(where, "ground.offset_mm", "missing");
+  VNECT_ASSIGN_OR_RETURN(plane.offset_mm,
+                         jsonl::GetFiniteDouble(value["offset_mm"], "ground.offset_mm", where));
+  ground.plane = plane;
+  return ground;
+}
+
+StatusOr<FootContacts> ContactsFromJson(const nlohmann::json& value, const Location& where) {
+  if (!value.is_object()) return FieldError(where, "contacts", "expected an object");
+  FootContacts contacts;
+  for (int i = 0; i < kNumFootPoints; ++i) {
+    const std::string name(kJointName[kFootJoints[i]]);
+    const auto it = value.find(name);
+    if (it == value.end() || !it->is_boolean()) {
+      return FieldError(where, "contacts." + name, "expected true or false");
+    }
+    contacts[i] = it->get<bool>();
+  }
+  return contacts;
+}
+
+}  // namespace
+
 nlohmann::json PoseToJson(const SkeletonPose& pose, const PoseLineOptions& options) {
   nlohmann::json out;
   out["frame"] = pose.frame;
@@ -55,6 +119,17 @@ nlohmann::json PoseToJson(const SkeletonPose& pose, const PoseLineOptions& optio
   if (pose.box.has_value()) {
     out["box"] = {jsonl::Round(pose.box->x_min), jsonl::Round(pose.box->y_min),
                   jsonl::Round(pose.box->x_max), jsonl::Round(pose.box->y_max)};
+  }
+  if (pose.ground.has_value()) out["ground"] = GroundToJson(*pose.ground);
+  if (pose.contacts.has_value()) {
+    nlohmann::json contacts = nlohmann::json::object();
+    for (int i = 0; i < kNumFootPoints; ++i) {
+      contacts[std::string(kJointName[kFootJoints[i]])] = (*pose.contacts)[i];
+    }
+    out["contacts"] = std::move(contacts);
+  }
+  if (pose.joints_3d_world_mm.has_value()) {
+    out["joints_3d_world"] = jsonl::JointArrayToJson<3>(*pose.joints_3d_world_mm);
   }
   return out;
 }
@@ -128,6 +203,16 @@ StatusOr<SkeletonPose> PoseFromJson(const nlohmann::json& line, const Location& 
   if (const auto it = line.find("box"); it != line.end()) {
     VNECT_ASSIGN_OR_RETURN(const Eigen::Vector4d b, jsonl::GetVector<4>(*it, "box", where));
     pose.box = BoundingBox{b[0], b[1], b[2], b[3]};
+  }
+  if (const auto it = line.find("ground"); it != line.end()) {
+    VNECT_ASSIGN_OR_RETURN(pose.ground, GroundFromJson(*it, where));
+  }
+  if (const auto it = line.find("contacts"); it != line.end()) {
+    VNECT_ASSIGN_OR_RETURN(pose.contacts, ContactsFromJson(*it, where));
+  }
+  if (line.contains("joints_3d_world")) {
+    VNECT_ASSIGN_OR_RETURN(pose.joints_3d_world_mm,
+                           jsonl::GetJointArray<3>(line, "joints_3d_world", where));
   }
   return pose;
 }

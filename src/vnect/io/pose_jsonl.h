@@ -19,7 +19,11 @@ namespace vnect {
 //    "joints_3d": [[x,y,z] ×21] (root-relative, mm), "joint_rotations": [[w,x,y,z] ×21]
 //    (unit quaternions, each joint relative to its parent, the root's in camera space),
 //    "fit": {"iterations", "cost", "time_us"}, optional "keypoints_2d": [[u,v,conf] ×21],
-//    optional "box": [x_min, y_min, x_max, y_max]}
+//    optional "box": [x_min, y_min, x_max, y_max],
+//    optional "ground": {"normal": [x,y,z] | null, "offset_mm": d | null,
+//                        "state": "estimating" | "estimated" | "given"} (camera space, n·p + d = 0),
+//    optional "contacts": {"r_ankle", "r_toe", "l_ankle", "l_toe": bool},
+//    optional "joints_3d_world": [[x,y,z] ×21] (mm, floor frame)}
 // An "untracked" line has only frame, timestamp_us and state.
 
 // Which optional parts a writer emits.

@@ -66,6 +66,56 @@ TEST(PoseJsonl, RoundTripsEveryField) {
   EXPECT_EQ((*read)[1].state, TrackingState::kUntracked);
 }
 
+TEST(PoseJsonl, RoundTripsGroundContactsAndWorldJoints) {
+  SkeletonPose pose = MakePose(2);
+  pose.ground = GroundEstimate{GroundState::kEstimated,
+                               GroundPlane{Eigen::Vector3d(0.1, -0.99, 0.05).normalized(), 950.5}};
+  pose.contacts = FootContacts{true, false, false, true};
+  Joints3D world;
+  for (int j = 0; j < kNumJoints; ++j) world[j] = {j * 3.0, 900.0 - j, -j * 0.5};
+  pose.joints_3d_world_mm = world;
+  const nlohmann::json line = PoseToJson(pose);
+  EXPECT_EQ(line["ground"]["state"], "estimated");
+  EXPECT_EQ(line["contacts"]["r_ankle"], true);
+  EXPECT_EQ(line["contacts"]["l_ankle"], false);
+  const auto got = PoseFromJson(line, {"p.jsonl", 1});
+  ASSERT_TRUE(got.ok()) << got.status().ToString();
+  ASSERT_TRUE(got->ground.has_value() && got->ground->plane.has_value());
+  EXPECT_EQ(got->ground->state, GroundState::kEstimated);
+  EXPECT_NEAR((got->ground->plane->normal - pose.ground->plane->normal).norm(), 0.0, 1e-5);
+  EXPECT_DOUBLE_EQ(got->ground->plane->offset_mm, 950.5);
+  EXPECT_EQ(*got->contacts, *pose.contacts);
+  ASSERT_TRUE(got->joints_3d_world_mm.has_value());
+  EXPECT_NEAR(((*got->joints_3d_world_mm)[kLeftToe] - world[kLeftToe]).norm(), 0.0, 1e-3);
+
+  // Nothing known yet: the plane's fields are null.
+  pose.ground = GroundEstimate{};
+  const nlohmann::json estimating = PoseToJson(pose);
+  EXPECT_TRUE(estimating["ground"]["normal"].is_null());
+  const auto back = PoseFromJson(estimating, {"p.jsonl", 1});
+  ASSERT_TRUE(back.ok()) << back.status().ToString();
+  EXPECT_FALSE(back->ground->plane.has_value());
+}
+
+TEST(PoseJsonl, BadGroundAndContactsAreFieldErrors) {
+  nlohmann::json given_without_plane = PoseToJson(MakePose(0));
+  given_without_plane["ground"] = {{"state", "given"}, {"normal", nullptr}};
+  nlohmann::json not_unit = PoseToJson(MakePose(0));
+  not_unit["ground"] = {{"state", "estimated"}, {"normal", {0, 2, 0}}, {"offset_mm", 1}};
+  nlohmann::json bad_contact = PoseToJson(MakePose(0));
+  bad_contact["contacts"] = {{"r_ankle", 1}};
+  const std::pair<nlohmann::json, std::string> cases[] = {
+      {given_without_plane, "field 'ground.normal'"},
+      {not_unit, "field 'ground.normal': not a unit vector"},
+      {bad_contact, "field 'contacts.r_ankle'"},
+  };
+  for (const auto& [line, expected] : cases) {
+    const auto got = PoseFromJson(line, {"p.jsonl", 3});
+    ASSERT_FALSE(got.ok()) << expected;
+    EXPECT_NE(got.status().message().find(expected), std::string::npos) << got.status().message();
+  }
+}
+
 TEST(PoseJsonl, RotationsAreWxyzQuaternions) {
   SkeletonPose pose = MakePose(0);
   pose.joint_rotations[kPelvis] = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
