@@ -53,6 +53,7 @@ int RunFit(int argc, char** argv) {
   double person_height_mm = Skeleton::kDefaultPersonHeightMm;
   int calibration_frames = 100;
   bool raw = false;
+  bool no_grounding = false;
   app.add_option("--observations", observations_path, "observation JSON Lines file")->required();
   auto* camera_option =
       app.add_option("--camera", camera_path, "OpenCV calibration YAML (camera_matrix, image size)");
@@ -73,6 +74,8 @@ int RunFit(int argc, char** argv) {
   app.add_flag("--raw", raw,
                "write the raw per-frame baseline instead: observed 3D joints at the least-squares "
                "root, no filtering or fitting");
+  app.add_flag("--no-grounding", no_grounding,
+               "no floor, foot contacts or foot locking: the filtered fit as it is");
   CLI11_PARSE(app, argc, argv);
   if (raw && !bvh_path.empty()) {
     return Fail(InvalidArgumentError("--bvh needs a fitted skeleton; it cannot be used with --raw"));
@@ -122,6 +125,7 @@ int RunFit(int argc, char** argv) {
     options.camera = camera;
     options.person_height_mm = person_height_mm;
     options.calibration_keeps_observed_scale = height_option->count() == 0;
+    options.grounding.enabled = !no_grounding;
     auto tracker = SkeletonTracker::Create(options);
     if (!tracker.ok()) return Fail(tracker.status());
     if (calibration_frames > 0) {

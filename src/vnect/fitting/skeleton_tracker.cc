@@ -24,6 +24,7 @@ Status SkeletonTrackerOptions::Validate() const {
   VNECT_RETURN_IF_ERROR(local_filter.Validate().WithContext("local_filter"));
   VNECT_RETURN_IF_ERROR(global_filter.Validate().WithContext("global_filter"));
   VNECT_RETURN_IF_ERROR(root_filter.Validate().WithContext("root_filter"));
+  VNECT_RETURN_IF_ERROR(grounding.Validate());
   return fitter.Validate();
 }
 
@@ -37,6 +38,10 @@ StatusOr<std::unique_ptr<SkeletonTracker>> SkeletonTracker::Create(
     VNECT_ASSIGN_OR_RETURN(skeleton, Skeleton::Default(options.person_height_mm));
   }
   std::unique_ptr<SkeletonTracker> tracker(new SkeletonTracker(options, skeleton));
+  if (options.grounding.enabled) {
+    VNECT_ASSIGN_OR_RETURN(tracker->grounding_,
+                           fitting::GroundingStage::Create(skeleton, options.grounding));
+  }
   if (options.camera.has_value()) {
     VNECT_ASSIGN_OR_RETURN(tracker->fitter_,
                            fitting::SkeletonFitter::Create(skeleton, *options.camera, options.fitter));
@@ -62,6 +67,7 @@ void SkeletonTracker::Reset() {
   global_filter_.Reset();
   root_filter_.Reset();
   if (fitter_ != nullptr) fitter_->Reset();
+  if (grounding_ != nullptr) grounding_->Reset();
   has_previous_ = false;
 }
 
@@ -89,13 +95,17 @@ Status SkeletonTracker::EnsureCamera(const Observation& observation) {
 Status SkeletonTracker::UseSkeleton(const Skeleton& skeleton) {
   skeleton_ = skeleton;
   if (fitter_ != nullptr) fitter_->SetSkeleton(skeleton);
+  if (grounding_ != nullptr) grounding_->SetSkeleton(skeleton);
   Reset();
   return OkStatus();
 }
 
-StatusOr<Skeleton> SkeletonTracker::FinishCalibration(const SkeletonCalibrator& calibrator) const {
+StatusOr<Skeleton> SkeletonTracker::FinishCalibration(const SkeletonCalibrator& calibrator,
+                                                      double* observed_scale) const {
   VNECT_ASSIGN_OR_RETURN(Skeleton calibrated, calibrator.Build());
+  *observed_scale = 1.0;
   if (options_.calibration_keeps_observed_scale) return calibrated;
+  *observed_scale = options_.person_height_mm / calibrated.HeightMm();
   return calibrated.ScaledToHeight(options_.person_height_mm);
 }
 
@@ -133,9 +143,10 @@ Status SkeletonTracker::CalibrateFrom(std::span<const Observation> observations)
     if (count < options_.min_joints) continue;
     calibrator.Add(observation.joints_3d_mm, present);
   }
-  VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(calibrator));
+  double observed_scale = 1.0;
+  VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(calibrator, &observed_scale));
   calibrator_.reset();  // An explicit calibration replaces the streaming one.
-  skeleton_has_observed_scale_ = options_.calibration_keeps_observed_scale;
+  observed_scale_ = observed_scale;
   return UseSkeleton(calibrated);
 }
 
@@ -168,22 +179,27 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
     // Unfiltered: low-passing each joint on its own shortens bones that turn.
     calibrator_->Add(observation.joints_3d_mm, present);
     if (calibrator_->frames() >= options_.calibration_frames) {
-      VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(*calibrator_));
+      double observed_scale = 1.0;
+      VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated,
+                             FinishCalibration(*calibrator_, &observed_scale));
       calibrator_.reset();
       skeleton_ = calibrated;
-      skeleton_has_observed_scale_ = options_.calibration_keeps_observed_scale;
+      observed_scale_ = observed_scale;
       fitter_->SetSkeleton(calibrated);
+      if (grounding_ != nullptr) grounding_->SetSkeleton(calibrated);
       global_filter_.Reset();
       root_filter_.Reset();
     }
   }
 
-  // Retargeting (unless the skeleton was calibrated from P^L at its own scale), then the fit.
+  // P^L at the calibrated skeleton's scale, or retargeted onto the default proportions; the fit.
   fitting::FitTarget target;
   std::array<bool, kNumJoints> retargeted = present;
-  target.joints_3d_mm = skeleton_has_observed_scale_
-                            ? local
-                            : fitting::Retarget(skeleton_, local, present, &retargeted);
+  if (observed_scale_.has_value()) {
+    for (int j = 0; j < kNumJoints; ++j) target.joints_3d_mm[j] = *observed_scale_ * local[j];
+  } else {
+    target.joints_3d_mm = fitting::Retarget(skeleton_, local, present, &retargeted);
+  }
   for (int j = 0; j < kNumJoints; ++j) {
     const double confidence = present[j] ? observation.keypoints_2d[j].confidence : 0.0;
     target.keypoints_px[j] = camera_->UndistortPixel(keypoints[j].px);
@@ -209,8 +225,17 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
   for (int j = 0; j < kNumJoints; ++j) filtered[j] += filtered_root;
   std::array<bool, kNumJoints> all;
   all.fill(true);
-  const JointRotations rotations = AlignToPositions(skeleton_, filtered, all, &fit->rotations);
-  const Eigen::Vector3d root = filtered[kRootJoint];
+  JointRotations rotations = AlignToPositions(skeleton_, filtered, all, &fit->rotations);
+  Eigen::Vector3d root = filtered[kRootJoint];
+  if (grounding_ != nullptr) {
+    // The floor, contacts and foot locks on the filtered pose: what is published keeps them.
+    fitting::GroundedPose grounded = grounding_->Process(rotations, root, observation.timestamp_us);
+    rotations = grounded.rotations;
+    root = grounded.root_mm;
+    pose.ground = grounded.ground;
+    pose.contacts = grounded.contacts;
+    pose.joints_3d_world_mm = grounded.joints_3d_world_mm;
+  }
   pose.state = TrackingState::kTracked;
   pose.joints_3d_global_mm = ForwardKinematics(skeleton_, rotations, root);
   pose.root_mm = root;

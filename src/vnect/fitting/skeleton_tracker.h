@@ -10,6 +10,7 @@
 #include "vnect/core/status.h"
 #include "vnect/filter/joints_filter.h"
 #include "vnect/filter/one_euro_filter.h"
+#include "vnect/fitting/grounding_stage.h"
 #include "vnect/fitting/root_filter.h"
 #include "vnect/fitting/skeleton_fitter.h"
 #include "vnect/geometry/camera.h"
@@ -32,8 +33,10 @@ struct SkeletonTrackerOptions {
   // that frame (the fit re-initialises). For files, calibrate up front with CalibrateFrom().
   int calibration_frames = 0;
   // Calibrated skeletons keep P^L's own metric scale (true: for estimators that predict metric
-  // 3D, and for `vnect synth`), or are rescaled to person_height_mm (false: for height-normalised
-  // predictions such as VNect's, §3). At P^L's own scale, E_IK uses P^L as it is, not retargeted.
+  // 3D, and for `vnect synth`), or are rescaled to person_height_mm (false: the person's height is
+  // known, or the predictions are height-normalised such as VNect's, §3). The height sets the
+  // overall scale only: proportions come from P^L, and E_IK uses P^L scaled by the same factor,
+  // never retargeted (see skeleton_has_observed_scale_ below).
   bool calibration_keeps_observed_scale = true;
   // 1-Euro filters (§4.2): (f_cmin Hz, β) = (1.7, 0.3) on K_t, (0.8, 0.4) on P^L_t, (20, 0.4) on
   // P^G_t. β depends on the signal's unit, which the paper does not state. K_t is in pixels, β per
@@ -57,6 +60,8 @@ struct SkeletonTrackerOptions {
   // A timestamp gap longer than this resets the filters and the fit, µs; > 0.
   int64_t max_gap_us = 500'000;
   fitting::SkeletonFitterOptions fitter;
+  // The ground plane, foot contacts and foot locking after the filters (fitting/grounding_stage.h).
+  fitting::GroundingOptions grounding;
 
   Status Validate() const;
 };
@@ -95,7 +100,10 @@ class SkeletonTracker {
   explicit SkeletonTracker(const SkeletonTrackerOptions& options, const Skeleton& skeleton);
   Status EnsureCamera(const Observation& observation);
   Status UseSkeleton(const Skeleton& skeleton);
-  StatusOr<Skeleton> FinishCalibration(const SkeletonCalibrator& calibrator) const;
+  // The calibrated skeleton (rescaled unless calibration_keeps_observed_scale), and in
+  // *observed_scale the factor that brings P^L to it.
+  StatusOr<Skeleton> FinishCalibration(const SkeletonCalibrator& calibrator,
+                                       double* observed_scale) const;
 
   SkeletonTrackerOptions options_;
   Skeleton skeleton_;
@@ -106,12 +114,14 @@ class SkeletonTracker {
   Joints3DFilter global_filter_;
   fitting::RootFilter root_filter_;
   std::optional<SkeletonCalibrator> calibrator_;  // While streaming calibration runs.
-  // The skeleton was calibrated from P^L at P^L's own scale: E_IK then uses P^L as it is.
+  // Set when the skeleton was calibrated from P^L: E_IK then uses P^L times this factor (1 at
+  // P^L's own scale; person_height_mm over the calibrated height when rescaled), not retargeted.
   // Retargeting P^L to the bone lengths takes each bone's direction from noisy positions, and a
   // chain of noisy directions is shorter end to end than the true chain (E cos(error) < 1): the
-  // fitted body came out 2-3 % too compact and was placed that much too close. Retargeting stays
-  // for skeletons of another scale (default proportions, a given person height).
-  bool skeleton_has_observed_scale_ = false;
+  // fitted body came out 2-3 % too compact at P^L's scale and about 5 % with a given height, and
+  // was placed that much too close. Retargeting stays only for the default proportions.
+  std::optional<double> observed_scale_;
+  std::unique_ptr<fitting::GroundingStage> grounding_;  // Null when grounding is off.
   bool has_previous_ = false;
   int64_t previous_timestamp_us_ = 0;
   fitting::FitSummary last_summary_;

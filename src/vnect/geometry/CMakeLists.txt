@@ -1,8 +1,8 @@
 vnect_module(geometry
-  SOURCES camera.cc rotation.cc
-  PUBLIC_DEPS vnect_core Eigen3::Eigen
+  SOURCES camera.cc rotation.cc floor_frame.cc
+  PUBLIC_DEPS vnect_core Eigen3::Eigen glog::glog
   PRIVATE_DEPS opencv_core opencv_calib3d)
 
 vnect_test(geometry_test
-  SOURCES camera_test.cc rotation_test.cc
+  SOURCES camera_test.cc rotation_test.cc floor_frame_test.cc
   DEPS vnect_geometry opencv_core)

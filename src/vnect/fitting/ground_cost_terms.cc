@@ -1,0 +1,55 @@
+#include "vnect/fitting/ground_cost_terms.h"
+
+#include <cmath>
+
+namespace vnect::fitting {
+namespace {
+
+using RowJacobian = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kNumPoseParams, Eigen::RowMajor>>;
+
+}  // namespace
+
+bool FootLockCost::Evaluate(double const* const* parameters, double* residuals,
+                            double** jacobians) const {
+  const double* x = parameters[0];
+  const double s = std::sqrt(weight_ * *blend_);
+  Eigen::Map<Eigen::Vector3d> r(residuals);
+  r = s * (model_->Positions(x)[joint_] - *anchor_);
+  if (jacobians != nullptr && jacobians[0] != nullptr) {
+    RowJacobian(jacobians[0], 3, kNumPoseParams) = s * model_->Jacobian(x).middleRows<3>(3 * joint_);
+  }
+  return true;
+}
+
+bool FloorCost::Evaluate(double const* const* parameters, double* residuals,
+                         double** jacobians) const {
+  const double* x = parameters[0];
+  const double s = std::sqrt(weight_);
+  const double depth_below_mm = *min_height_mm_ - floor_->HeightMm(model_->Positions(x)[joint_]);
+  const bool active = depth_below_mm > 0.0;
+  residuals[0] = active ? s * depth_below_mm : 0.0;
+  if (jacobians != nullptr && jacobians[0] != nullptr) {
+    RowJacobian jac(jacobians[0], 1, kNumPoseParams);
+    if (active) {
+      jac = -s * floor_->normal.transpose() * model_->Jacobian(x).middleRows<3>(3 * joint_);
+    } else {
+      jac.setZero();
+    }
+  }
+  return true;
+}
+
+bool RootPriorCost::Evaluate(double const* const* parameters, double* residuals,
+                             double** jacobians) const {
+  const Eigen::Map<const Eigen::Vector3d> root(parameters[0]);
+  Eigen::Map<Eigen::Vector3d> r(residuals);
+  r = inverse_sigma_.cwiseProduct(root - *root_prior_mm_);
+  if (jacobians != nullptr && jacobians[0] != nullptr) {
+    RowJacobian jac(jacobians[0], 3, kNumPoseParams);
+    jac.setZero();
+    jac.leftCols<3>() = inverse_sigma_.asDiagonal();
+  }
+  return true;
+}
+
+}  // namespace vnect::fitting

@@ -1,0 +1,166 @@
+#include "vnect/fitting/grounding_stage.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vnect/geometry/floor_frame.h"
+
+namespace vnect::fitting {
+namespace {
+
+// Bounds of an ankle's standing height above its toe joint, mm: a calibrated foot whose toe is
+// level with (or above) the ankle would otherwise give the ankle no height at all.
+constexpr double kMinAnkleStandingHeightMm = 20.0;
+constexpr double kMaxAnkleStandingHeightMm = 150.0;
+
+}  // namespace
+
+Status GroundingOptions::Validate() const {
+  VNECT_RETURN_IF_ERROR(estimator.Validate().WithContext("ground estimator"));
+  VNECT_RETURN_IF_ERROR(contacts.Validate().WithContext("foot contacts"));
+  VNECT_RETURN_IF_ERROR(solver.Validate());
+  if (!(blend_in_s >= 0.0)) return InvalidArgumentError("grounding blend_in_s must be >= 0");
+  if (anchor_frames < 1) return InvalidArgumentError("grounding anchor_frames must be >= 1");
+  if (!(release_distance_mm > 0.0)) {
+    return InvalidArgumentError("grounding release_distance_mm must be > 0");
+  }
+  if (!(root_correction_decay_s > 0.0)) {
+    return InvalidArgumentError("grounding root_correction_decay_s must be > 0");
+  }
+  if (!(ankle_floor_fraction >= 0.0 && ankle_floor_fraction <= 1.0)) {
+    return InvalidArgumentError("grounding ankle_floor_fraction must be in [0, 1]");
+  }
+  if (given_floor.has_value() &&
+      (!given_floor->normal.allFinite() || std::abs(given_floor->normal.norm() - 1.0) > 1e-6 ||
+       !std::isfinite(given_floor->offset_mm))) {
+    return InvalidArgumentError("the given floor must have a unit normal and a finite offset");
+  }
+  return OkStatus();
+}
+
+StatusOr<std::unique_ptr<GroundingStage>> GroundingStage::Create(const Skeleton& skeleton,
+                                                                 const GroundingOptions& options) {
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  VNECT_ASSIGN_OR_RETURN(std::unique_ptr<FootLockSolver> solver,
+                         FootLockSolver::Create(skeleton, options.solver));
+  return std::unique_ptr<GroundingStage>(new GroundingStage(skeleton, options, std::move(solver)));
+}
+
+GroundingStage::GroundingStage(const Skeleton& skeleton, const GroundingOptions& options,
+                               std::unique_ptr<FootLockSolver> solver)
+    : options_(options),
+      skeleton_(skeleton),
+      solver_(std::move(solver)),
+      estimator_(options.estimator),
+      detector_(options.contacts) {
+  UpdateStandingHeights();
+}
+
+void GroundingStage::UpdateStandingHeights() {
+  for (int i = 0; i < kNumFootPoints; ++i) {
+    const Joint joint = kFootJoints[i];
+    const bool ankle = joint == kRightAnkle || joint == kLeftAnkle;
+    // The toe hangs below its ankle by the toe bone's vertical rest offset (rest pose: y down).
+    const Joint toe = joint == kRightAnkle ? kRightToe : kLeftToe;
+    standing_height_mm_[i] =
+        ankle ? std::clamp(skeleton_.rest_offset(toe).y(), kMinAnkleStandingHeightMm,
+                           kMaxAnkleStandingHeightMm)
+              : 0.0;
+    min_height_mm_[i] = options_.ankle_floor_fraction * standing_height_mm_[i];
+  }
+}
+
+void GroundingStage::Reset() {
+  detector_.Reset();
+  locks_.fill(Lock());
+  root_correction_mm_.setZero();
+  has_previous_ = false;
+}
+
+void GroundingStage::SetSkeleton(const Skeleton& skeleton) {
+  skeleton_ = skeleton;
+  solver_->SetSkeleton(skeleton);
+  UpdateStandingHeights();
+  Reset();
+}
+
+GroundEstimate GroundingStage::Ground() const {
+  if (options_.given_floor.has_value()) return {GroundState::kGiven, options_.given_floor};
+  return estimator_.estimate();
+}
+
+GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eigen::Vector3d& root_mm,
+                                     int64_t timestamp_us) {
+  GroundedPose out;
+  out.rotations = rotations;
+  out.root_mm = root_mm;
+  out.joints_3d_global_mm = ForwardKinematics(skeleton_, rotations, root_mm);
+  const Joints3D& filtered = out.joints_3d_global_mm;
+  if (!world_origin_in_cam_.has_value()) world_origin_in_cam_ = root_mm;
+  const double dt_s = has_previous_ ? (timestamp_us - previous_us_) * 1e-6 : 0.0;
+  has_previous_ = true;
+  previous_us_ = timestamp_us;
+
+  const std::array<double, kNumFootPoints>& speeds = detector_.UpdateSpeeds(filtered, timestamp_us);
+  if (!options_.given_floor.has_value()) {
+    estimator_.Add(filtered, speeds, standing_height_mm_, timestamp_us);
+  }
+  out.ground = Ground();
+  if (out.ground.state == GroundState::kEstimating) {
+    // No floor to stand on yet: the filtered pose as it is.
+    return out;
+  }
+  const GroundPlane& floor = *out.ground.plane;
+  out.contacts = detector_.Classify(filtered, floor);
+
+  FootLockTarget target;
+  target.rotations = rotations;
+  target.root_mm = root_mm;
+  target.floor = floor;
+  target.min_height_mm = min_height_mm_;
+  bool any_lock = false;
+  for (int i = 0; i < kNumFootPoints; ++i) {
+    Lock& lock = locks_[i];
+    const Eigen::Vector3d& point = filtered[kFootJoints[i]];
+    if (lock.active && (point - lock.anchor).norm() > options_.release_distance_mm) {
+      detector_.Release(i);
+      out.contacts[i] = false;
+    }
+    if (!out.contacts[i]) {
+      lock = Lock();
+      continue;
+    }
+    // On the floor at the point's standing height, under where the filtered foot is.
+    const Eigen::Vector3d on_floor =
+        point - (floor.HeightMm(point) - standing_height_mm_[i]) * floor.normal;
+    if (!lock.active) {
+      lock.active = true;
+    } else {
+      lock.held_s += dt_s;
+    }
+    if (lock.frames < options_.anchor_frames) {
+      lock.anchor_sum += on_floor;
+      ++lock.frames;
+      lock.anchor = lock.anchor_sum / lock.frames;
+    }
+    target.anchors_mm[i] = lock.anchor;
+    target.lock_blend[i] =
+        options_.blend_in_s > 0.0 ? std::min(1.0, (lock.held_s + dt_s) / options_.blend_in_s) : 1.0;
+    any_lock = true;
+  }
+  // The root correction the feet made carries over, fading while no foot holds it.
+  const double decay = any_lock ? 1.0 : std::exp(-dt_s / options_.root_correction_decay_s);
+  target.root_prior_mm = root_mm + decay * root_correction_mm_;
+  const FootLockResult result = solver_->Solve(target);
+  out.rotations = result.rotations;
+  out.root_mm = result.root_mm;
+  out.joints_3d_global_mm = result.joints_3d_global_mm;
+  root_correction_mm_ = result.root_mm - root_mm;
+  const Eigen::Isometry3d floor_from_camera = FloorFromCamera(floor, *world_origin_in_cam_);
+  Joints3D world;
+  for (int j = 0; j < kNumJoints; ++j) world[j] = floor_from_camera * out.joints_3d_global_mm[j];
+  out.joints_3d_world_mm = world;
+  return out;
+}
+
+}  // namespace vnect::fitting

@@ -1,0 +1,106 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "vnect/core/ground.h"
+#include "vnect/core/status.h"
+#include "vnect/fitting/foot_lock_solver.h"
+#include "vnect/grounding/foot_contact_detector.h"
+#include "vnect/grounding/ground_plane_estimator.h"
+#include "vnect/skeleton/kinematics.h"
+#include "vnect/skeleton/skeleton.h"
+
+namespace vnect::fitting {
+
+struct GroundingOptions {
+  // Off: the tracker publishes the filtered pose as it is, with no ground, contacts or world joints.
+  bool enabled = true;
+  // A known floor (the toe-joint plane, core/ground.h) instead of estimating one: from the camera's
+  // height and pitch or the camera YAML. Unset: estimated from the feet.
+  std::optional<GroundPlane> given_floor;
+  GroundPlaneEstimatorOptions estimator;
+  FootContactOptions contacts;
+  FootLockSolverOptions solver;
+  // A new lock's weight rises linearly over this, so that a foot is drawn to its anchor instead of
+  // snapping there, s; >= 0.
+  double blend_in_s = 0.1;
+  // A new anchor is the mean of the planted point's first anchor_frames positions (each put on the
+  // floor at its standing height), so that one noisy frame does not fix where a foot stays; >= 1.
+  int anchor_frames = 5;
+  // A lock whose anchor is farther than this from the unlocked (filtered) foot ends: the foot
+  // was not planted, or the estimate moved on (DESIGN.md: ~0.2 m), mm; > 0.
+  double release_distance_mm = 200.0;
+  // When no foot is locked, the root's correction by the feet decays back to the filtered root
+  // with this time constant, so that lifting the last foot (a jump, a step) does not pop, s; > 0.
+  double root_correction_decay_s = 0.1;
+  // E_floor's wall for an ankle, as a fraction of its standing height above the toes (an ankle
+  // comes down to the floor only with the foot rolled onto its side); toes: 0. [0, 1].
+  double ankle_floor_fraction = 0.5;
+
+  Status Validate() const;
+};
+
+// One frame of grounded output.
+struct GroundedPose {
+  JointRotations rotations;
+  Eigen::Vector3d root_mm;
+  Joints3D joints_3d_global_mm;
+  GroundEstimate ground;
+  FootContacts contacts{};
+  // P^G in the floor frame (geometry/floor_frame.h), once the floor is estimated or given.
+  std::optional<Joints3D> joints_3d_world_mm;
+};
+
+// Grounds the filtered pose (issue 13): estimates the floor from the feet (GroundPlaneEstimator)
+// or takes a given one, detects foot contacts (FootContactDetector, on the filtered pose before
+// any lock), anchors each newly planted foot point on the floor and holds it there with the
+// foot-lock solve (FootLockSolver: E_lock, E_floor, the root loose in depth so planted feet set
+// the person's depth), fading locks in and the root correction out. Before the floor is known the
+// filtered pose passes through. Thread-compatible.
+class GroundingStage {
+ public:
+  static StatusOr<std::unique_ptr<GroundingStage>> Create(const Skeleton& skeleton,
+                                                          const GroundingOptions& options);
+
+  GroundedPose Process(const JointRotations& rotations, const Eigen::Vector3d& root_mm,
+                       int64_t timestamp_us);
+  // Ends contacts, locks and the root correction (the person was lost); the floor is kept, since
+  // the camera did not move.
+  void Reset();
+  // A new skeleton (calibration): standing heights change; contacts end.
+  void SetSkeleton(const Skeleton& skeleton);
+
+ private:
+  GroundingStage(const Skeleton& skeleton, const GroundingOptions& options,
+                 std::unique_ptr<FootLockSolver> solver);
+  void UpdateStandingHeights();
+  GroundEstimate Ground() const;
+
+  GroundingOptions options_;
+  Skeleton skeleton_;
+  std::unique_ptr<FootLockSolver> solver_;
+  GroundPlaneEstimator estimator_;
+  FootContactDetector detector_;
+  std::array<double, kNumFootPoints> standing_height_mm_{};
+  std::array<double, kNumFootPoints> min_height_mm_{};
+
+  struct Lock {
+    bool active = false;
+    int frames = 0;              // Frames since the contact began.
+    Eigen::Vector3d anchor_sum = Eigen::Vector3d::Zero();
+    Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+    double held_s = 0.0;         // Time since the contact began.
+  };
+  std::array<Lock, kNumFootPoints> locks_;
+  Eigen::Vector3d root_correction_mm_ = Eigen::Vector3d::Zero();
+  bool has_previous_ = false;
+  int64_t previous_us_ = 0;
+  std::optional<Eigen::Vector3d> world_origin_in_cam_;  // The first tracked pelvis.
+};
+
+}  // namespace vnect::fitting

@@ -1,0 +1,103 @@
+#include "vnect/fitting/grounding_stage.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace vnect::fitting {
+namespace {
+
+constexpr int64_t kFrameUs = 33'333;
+
+// A person standing in the rest pose 4 m in front of a level camera; the floor is the plane the
+// rest pose's toes stand on. The "filtered" root the stage is given wobbles in depth by ±30 mm
+// (what the weakly observed depth does) and by ±3 mm across the image.
+class GroundingStageTest : public ::testing::Test {
+ protected:
+  GroundingStageTest() : skeleton_(Skeleton::Default(1700).value()), rng_(11) {
+    const Joints3D rest = ForwardKinematics(skeleton_, IdentityRotations(), kRoot);
+    floor_ = GroundPlane{-Eigen::Vector3d::UnitY(), rest[kRightToe].y()};
+  }
+  Eigen::Vector3d NoisyRoot(double lift_mm) {
+    std::uniform_real_distribution<double> depth(-30.0, 30.0), across(-3.0, 3.0);
+    return kRoot + Eigen::Vector3d(across(rng_), across(rng_) - lift_mm, depth(rng_));
+  }
+
+  static inline const Eigen::Vector3d kRoot{0.0, 0.0, 4000.0};
+  Skeleton skeleton_;
+  GroundPlane floor_;
+  std::mt19937 rng_;
+};
+
+TEST_F(GroundingStageTest, EstimatesTheFloorThenHoldsPlantedFeetAndSetsTheDepth) {
+  GroundingOptions options;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  // The stage's contact speeds see the depth wobble; slow it to what a filtered root does.
+  Eigen::Vector3d root = kRoot;
+  double input_motion = 0.0, output_motion = 0.0;
+  int measured = 0;
+  std::optional<Eigen::Vector3d> previous_toe, previous_input_toe;
+  GroundedPose last;
+  for (int frame = 0; frame < 150; ++frame) {
+    root = 0.8 * root + 0.2 * NoisyRoot(0.0);
+    last = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+    const Eigen::Vector3d toe = last.joints_3d_global_mm[kRightToe];
+    const Eigen::Vector3d input_toe = ForwardKinematics(skeleton_, IdentityRotations(), root)[kRightToe];
+    if (frame >= 90 && previous_toe.has_value()) {
+      output_motion += (toe - *previous_toe).norm();
+      input_motion += (input_toe - *previous_input_toe).norm();
+      ++measured;
+      EXPECT_TRUE(last.contacts[1]) << frame;
+    }
+    previous_toe = toe;
+    previous_input_toe = input_toe;
+  }
+  ASSERT_EQ(last.ground.state, GroundState::kEstimated);
+  EXPECT_LT(std::acos(last.ground.plane->normal.dot(floor_.normal)) * 180.0 / M_PI, 2.0);
+  EXPECT_NEAR(last.ground.plane->HeightMm(last.joints_3d_global_mm[kRightToe]), 0.0, 15.0);
+  // The held toe moves a small fraction of what the wobbling input moves.
+  EXPECT_LT(output_motion / measured, 0.2 * input_motion / measured)
+      << output_motion / measured << " vs " << input_motion / measured;
+  // World joints: the toes on the world floor, Y up.
+  ASSERT_TRUE(last.joints_3d_world_mm.has_value());
+  EXPECT_NEAR((*last.joints_3d_world_mm)[kRightToe].y(), 0.0, 15.0);
+  EXPECT_GT((*last.joints_3d_world_mm)[kHeadTop].y(), 1500.0);
+}
+
+TEST_F(GroundingStageTest, AJumpIsNotHeld) {
+  GroundingOptions options;
+  options.given_floor = floor_;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  for (int frame = 0; frame < 60; ++frame) {
+    // Standing for 1 s, then up 300 mm at 2 m/s for 0.5 s, then down again.
+    const int t = frame - 30;
+    const double lift_mm = t < 0 ? 0.0 : t < 5 ? 66.0 * t : t < 10 ? 330.0 : t < 15 ? 66.0 * (15 - t) : 0.0;
+    const Eigen::Vector3d root = kRoot - Eigen::Vector3d(0.0, lift_mm, 0.0);
+    const GroundedPose pose = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+    EXPECT_EQ(pose.ground.state, GroundState::kGiven);
+    const double toe_height = floor_.HeightMm(ForwardKinematics(skeleton_, IdentityRotations(), root)[kRightToe]);
+    if (toe_height > 100.0) {
+      EXPECT_FALSE(pose.contacts[1]) << frame;
+      EXPECT_FALSE(pose.contacts[3]) << frame;
+      // And the published foot follows the person up.
+      EXPECT_GT(floor_.HeightMm(pose.joints_3d_global_mm[kRightToe]), 80.0) << frame;
+    }
+    if (frame > 5 && frame < 30) EXPECT_TRUE(pose.contacts[1]) << frame;
+  }
+}
+
+TEST_F(GroundingStageTest, KeepsFeetOutOfTheFloor) {
+  GroundingOptions options;
+  options.given_floor = floor_;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  // The filtered pose sinks 50 mm through the floor while moving sideways (no contact holds).
+  for (int frame = 0; frame < 20; ++frame) {
+    const Eigen::Vector3d root = kRoot + Eigen::Vector3d(40.0 * frame, 50.0, 0.0);
+    const GroundedPose pose = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+    EXPECT_GT(floor_.HeightMm(pose.joints_3d_global_mm[kRightToe]), -5.0) << frame;
+    EXPECT_GT(floor_.HeightMm(pose.joints_3d_global_mm[kLeftToe]), -5.0) << frame;
+  }
+}
+
+}  // namespace
+}  // namespace vnect::fitting

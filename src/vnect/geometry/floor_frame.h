@@ -1,0 +1,30 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "vnect/core/ground.h"
+#include "vnect/core/status.h"
+
+namespace vnect {
+
+// The floor frame ("world", docs/architecture.md): Y up along the floor's normal, the origin on the
+// floor under a chosen point (the first tracked pelvis), X along the camera's x axis (its right)
+// laid flat on the floor, Z = X × Y (right-handed, pointing from the scene back towards the camera,
+// so the camera looks roughly along −Z as in OpenGL, three.js, Blender's BVH import and glTF). mm.
+//
+// `origin_in_cam` is any point above the floor; the origin is its foot on the plane. CHECKs that
+// the normal is a unit vector not parallel to the camera's x axis.
+Eigen::Isometry3d FloorFromCamera(const GroundPlane& floor, const Eigen::Vector3d& origin_in_cam);
+
+// The floor seen by a camera `camera_height_mm` above it (> 0, < 100 m), pitched down by
+// `pitch_deg` (in (−90, 90); positive: looking down) and not rolled, in camera space. The plane is
+// where the floor is: callers that want the toe-joint plane (core/ground.h) raise it.
+StatusOr<GroundPlane> GroundFromCameraPose(double camera_height_mm, double pitch_deg);
+
+// A plane from any normal and offset (normalised; the normal turned to point up, i.e. towards the
+// camera's −y half-space, with the offset negated with it). Fails for a non-finite or near-zero
+// normal or a non-finite offset: such a "floor" is not a plane.
+StatusOr<GroundPlane> MakeGroundPlane(const Eigen::Vector3d& normal, double offset_mm);
+
+}  // namespace vnect

@@ -1,0 +1,83 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vnect/core/ground.h"
+#include "vnect/core/observation.h"
+#include "vnect/core/status.h"
+
+namespace vnect {
+
+struct GroundPlaneEstimatorOptions {
+  // A foot point moving slower than this (its windowed speed, FootContactDetector) is a floor
+  // candidate, mm/s; > 0. Fitted planted feet jitter at a median 0.55 m/s on noisy input,
+  // swinging ones move at 1-4 m/s; the lowest_margin_mm test below drops most swinging feet.
+  double still_speed_mm_per_s = 700.0;
+  // Candidates must lie within this of the lowest still foot point of the frame along the current
+  // up direction, so that a foot held still in the air (a held kick, sitting cross-legged) is not
+  // taken for the floor, mm; > 0.
+  double lowest_margin_mm = 80.0;
+  // A sample this far from the plane is an outlier for the fit, mm; > 0.
+  double inlier_distance_mm = 40.0;
+  // The floor becomes "estimated" once this many candidate samples were seen over at least
+  // min_duration_s; before that a provisional plane is given once min_provisional_samples exist.
+  int min_samples = 120;
+  double min_duration_s = 1.5;
+  int min_provisional_samples = 20;
+  // Weight of the up prior (the body's standing direction) against the candidates' scatter, mm²:
+  // the normal follows the samples only along directions in which they spread by more than about
+  // sqrt(12 · prior_variance) (a 2-D spread of planted feet), and the prior elsewhere, so feet
+  // planted on one spot (taiji, squats) do not tilt the floor. > 0.
+  double prior_variance_mm2 = 6000.0;
+  // Samples kept (the oldest half is thinned when full); the fit runs every refit_interval frames.
+  int max_samples = 4000;
+  int refit_interval = 5;
+
+  Status Validate() const;
+};
+
+// Estimates the floor causally from the fitted feet (DESIGN.md "Ground plane"): foot points that
+// are still and lowest in their frame are floor candidates; a robust plane fit (iteratively
+// re-weighted, inliers within inlier_distance_mm) through them, regularised towards the body's
+// standing up direction (the mean neck-over-ankles direction of frames with straight legs), gives
+// the floor. The plane is the toe-joint plane (core/ground.h): ankles enter lowered by their
+// standing height above the toes. Refined as evidence accumulates; all past samples count, so the
+// estimate settles instead of wandering. Thread-compatible.
+class GroundPlaneEstimator {
+ public:
+  explicit GroundPlaneEstimator(const GroundPlaneEstimatorOptions& options);  // CHECKs Validate().
+
+  // One frame: the fitted pose (camera space, mm), the smoothed speed of each foot point
+  // (kFootJoints order, mm/s), and each foot point's height above the toe-joint plane when the
+  // person stands (0 for toes), mm.
+  void Add(const Joints3D& pose_in_cam, const std::array<double, kNumFootPoints>& speed_mm_per_s,
+           const std::array<double, kNumFootPoints>& standing_height_mm, int64_t timestamp_us);
+
+  // The floor so far: kEstimating (with a provisional plane once there are enough samples) or
+  // kEstimated.
+  const GroundEstimate& estimate() const { return estimate_; }
+  // The body's standing up direction so far (unit, camera space); −y before any straight-legged
+  // frame.
+  Eigen::Vector3d UpPrior() const;
+
+  void Reset();
+
+ private:
+  void Refit();
+
+  GroundPlaneEstimatorOptions options_;
+  std::vector<Eigen::Vector3d> samples_;  // Candidate sole points, camera space.
+  int64_t total_samples_ = 0;
+  Eigen::Vector3d up_sum_ = Eigen::Vector3d::Zero();
+  bool has_first_sample_ = false;
+  int64_t first_sample_us_ = 0;
+  int64_t last_timestamp_us_ = 0;
+  int frames_since_fit_ = 0;
+  GroundEstimate estimate_;
+};
+
+}  // namespace vnect
