@@ -17,8 +17,36 @@ int Fail(const Status& status) {
   return 1;
 }
 
-nlohmann::json ToJson(const SequenceMetrics& m, const EvalOptions& options) {
+// The grounding fields; null where they cannot be measured (no truth floor; pred without
+// contacts, floor or world joints), so that scripts see every key.
+nlohmann::json GroundingJson(const std::optional<GroundingMetrics>& grounding) {
+  const auto value_if = [](bool known, auto value) {
+    return known ? nlohmann::json(value) : nlohmann::json(nullptr);
+  };
+  const GroundingMetrics g = grounding.value_or(GroundingMetrics{});
+  const bool floor = grounding.has_value();
   return {
+      {"contact_samples", value_if(floor, g.contact_samples)},
+      {"foot_skating_mm_per_frame", value_if(floor && g.contact_samples > 0, g.foot_skating_mm_per_frame)},
+      {"truth_foot_skating_mm_per_frame",
+       value_if(floor && g.contact_samples > 0, g.truth_foot_skating_mm_per_frame)},
+      {"planted_height_error_mm", value_if(floor && g.contact_samples > 0, g.planted_height_error_mm)},
+      {"toe_penetration_fraction", value_if(floor, g.toe_penetration_fraction)},
+      {"toe_penetration_frame_fraction", value_if(floor, g.toe_penetration_frame_fraction)},
+      {"truth_on_floor_fraction", value_if(floor, g.truth_on_floor_fraction)},
+      {"contact_flags", value_if(g.has_contacts, g.contact_flags)},
+      {"airborne_contact_flags", value_if(g.has_contacts, g.airborne_contact_flags)},
+      {"airborne_contact_fraction", value_if(g.has_contacts, g.airborne_contact_fraction)},
+      {"floor_normal_error_deg", value_if(g.has_floor, g.floor_normal_error_deg)},
+      {"floor_offset_error_mm", value_if(g.has_floor, g.floor_offset_error_mm)},
+      {"floor_normal_max_movement_deg", value_if(g.has_floor, g.floor_normal_max_movement_deg)},
+      {"world_frames", value_if(floor, g.world_frames)},
+      {"world_on_floor_fraction", value_if(g.world_frames > 0, g.world_on_floor_fraction)},
+  };
+}
+
+nlohmann::json ToJson(const SequenceMetrics& m, const EvalOptions& options) {
+  nlohmann::json out = {
       {"truth_frames", m.truth_frames},
       {"matched_frames", m.matched_frames},
       {"missing_frames", m.missing_frames},
@@ -35,14 +63,18 @@ nlohmann::json ToJson(const SequenceMetrics& m, const EvalOptions& options) {
       {"bone_length_std_mean_mm", m.bone_length_std_mean_mm},
       {"bone_length_std_max_mm", m.bone_length_std_max_mm},
       {"root_depth_error_mm", m.root_depth_error_mm},
+      {"size_ratio", m.size_ratio},
   };
+  out.update(GroundingJson(m.grounding));
+  return out;
 }
 
 int RunEval(int argc, char** argv) {
   CLI::App app(
       "Compare predicted poses with the truth on the MPI-INF-3DHP 14-joint set: MPJPE (global, "
       "root-relative, Procrustes-aligned), 3D PCK and AUC, acceleration error, bone-length "
-      "stability, root depth error.");
+      "stability, root depth error, size; against the truth's floor: foot skating, toe "
+      "penetration, planted-foot height, contacts held in the air, floor error, world feet.");
   std::string pred_path, truth_path;
   bool as_json = false;
   EvalOptions options;
@@ -84,6 +116,30 @@ int RunEval(int argc, char** argv) {
   std::printf("bone length std (mean / max)   %9.3f / %.3f mm\n", m->bone_length_std_mean_mm,
               m->bone_length_std_max_mm);
   std::printf("root depth error               %9.2f mm\n", m->root_depth_error_mm);
+  std::printf("size (stature) pred / truth    %9.4f\n", m->size_ratio);
+  if (!m->grounding.has_value()) {
+    std::printf("grounding: the truth has no floor\n");
+    return 0;
+  }
+  const GroundingMetrics& g = *m->grounding;
+  std::printf("foot skating pred / truth      %9.2f / %.2f mm/frame (%d contact samples)\n",
+              g.foot_skating_mm_per_frame, g.truth_foot_skating_mm_per_frame, g.contact_samples);
+  std::printf("planted foot height error      %9.2f mm\n", g.planted_height_error_mm);
+  std::printf("toes > %.0f mm below the floor  %9.2f %% of toes, %.2f %% of frames\n",
+              options.penetration_depth_mm, 100 * g.toe_penetration_fraction,
+              100 * g.toe_penetration_frame_fraction);
+  if (g.has_contacts) {
+    std::printf("contacts held while airborne   %9d of %d flags (%.2f %%)\n", g.airborne_contact_flags,
+                g.contact_flags, 100 * g.airborne_contact_fraction);
+  }
+  if (g.has_floor) {
+    std::printf("floor error (normal, offset)   %9.2f deg, %.1f mm; normal moved %.2f deg\n",
+                g.floor_normal_error_deg, g.floor_offset_error_mm, g.floor_normal_max_movement_deg);
+  }
+  if (g.world_frames > 0) {
+    std::printf("world feet on the floor        %9.2f %% of %d frames (truth %.2f %%)\n",
+                100 * g.world_on_floor_fraction, g.world_frames, 100 * g.truth_on_floor_fraction);
+  }
   return 0;
 }
 

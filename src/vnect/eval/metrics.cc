@@ -1,8 +1,12 @@
 #include "vnect/eval/metrics.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+
+#include "vnect/eval/stature.h"
 
 namespace vnect {
 
@@ -48,8 +52,124 @@ Status EvalOptions::Validate() const {
   if (!(pck_threshold_mm > 0)) return InvalidArgumentError("pck_threshold_mm must be > 0");
   if (!(auc_step_mm > 0)) return InvalidArgumentError("auc_step_mm must be > 0");
   if (!(auc_max_mm >= 0)) return InvalidArgumentError("auc_max_mm must be >= 0");
+  if (!(contact_step_mm > 0) || !(contact_ankle_height_mm > 0) || !(contact_toe_height_mm > 0) ||
+      !(world_floor_tolerance_mm > 0)) {
+    return InvalidArgumentError("contact step, contact heights and world floor tolerance must be > 0");
+  }
+  if (!(penetration_depth_mm >= 0) || !(airborne_height_mm >= 0)) {
+    return InvalidArgumentError("penetration depth and airborne height must be >= 0");
+  }
   return OkStatus();
 }
+
+namespace {
+
+using MatchedPairs = std::vector<std::pair<const SkeletonPose*, const SkeletonPose*>>;
+
+bool IsToe(Joint j) { return j == kRightToe || j == kLeftToe; }
+
+double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+}
+
+// The lowest foot point's height above `floor`.
+double LowestFootHeightMm(const Joints3D& joints, const GroundPlane& floor) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Joint j : kFootJoints) lowest = std::min(lowest, floor.HeightMm(joints[j]));
+  return lowest;
+}
+
+// Every matched truth frame has a floor plane (the caller checked).
+GroundingMetrics Grounding(const MatchedPairs& matched, const EvalOptions& options) {
+  GroundingMetrics m;
+  double skating = 0.0, truth_skating = 0.0, height_error = 0.0;
+  int toe_samples = 0, toes_in_floor = 0, frames_in_floor = 0, truth_on_floor = 0;
+  for (size_t i = 0; i < matched.size(); ++i) {
+    const SkeletonPose& p = *matched[i].first;
+    const SkeletonPose& g = *matched[i].second;
+    const GroundPlane& floor = *g.ground->plane;
+    const Joints3D& pj = p.joints_3d_global_mm;
+    const Joints3D& gj = g.joints_3d_global_mm;
+    const bool next = i + 1 < matched.size() && matched[i + 1].second->frame == g.frame + 1;
+    bool frame_in_floor = false;
+    for (int k = 0; k < kNumFootPoints; ++k) {
+      const Joint j = kFootJoints[k];
+      const double h_true = floor.HeightMm(gj[j]);
+      const double h_pred = floor.HeightMm(pj[j]);
+      if (IsToe(j)) {
+        ++toe_samples;
+        if (h_pred < -options.penetration_depth_mm) {
+          ++toes_in_floor;
+          frame_in_floor = true;
+        }
+      }
+      if (p.contacts.has_value()) {
+        m.has_contacts = true;
+        if ((*p.contacts)[k]) {
+          ++m.contact_flags;
+          if (h_true > options.airborne_height_mm) ++m.airborne_contact_flags;
+        }
+      }
+      if (!next) continue;
+      const Joints3D& gj_next = matched[i + 1].second->joints_3d_global_mm;
+      const Joints3D& pj_next = matched[i + 1].first->joints_3d_global_mm;
+      const double true_step = (gj_next[j] - gj[j]).norm();
+      const double max_height =
+          IsToe(j) ? options.contact_toe_height_mm : options.contact_ankle_height_mm;
+      if (true_step < options.contact_step_mm && h_true <= max_height) {
+        ++m.contact_samples;
+        skating += (pj_next[j] - pj[j]).norm();
+        truth_skating += true_step;
+        height_error += std::abs(h_pred - h_true);
+      }
+    }
+    frames_in_floor += frame_in_floor ? 1 : 0;
+    truth_on_floor +=
+        std::abs(LowestFootHeightMm(gj, floor)) <= options.world_floor_tolerance_mm ? 1 : 0;
+    if (p.joints_3d_world_mm.has_value()) {
+      ++m.world_frames;
+      double lowest_y = std::numeric_limits<double>::infinity();
+      for (const Joint j : kFootJoints) lowest_y = std::min(lowest_y, (*p.joints_3d_world_mm)[j].y());
+      m.world_on_floor_fraction += std::abs(lowest_y) <= options.world_floor_tolerance_mm ? 1 : 0;
+    }
+  }
+  const double frames = static_cast<double>(matched.size());
+  if (m.contact_samples > 0) {
+    m.foot_skating_mm_per_frame = skating / m.contact_samples;
+    m.truth_foot_skating_mm_per_frame = truth_skating / m.contact_samples;
+    m.planted_height_error_mm = height_error / m.contact_samples;
+  }
+  m.toe_penetration_fraction = static_cast<double>(toes_in_floor) / toe_samples;
+  m.toe_penetration_frame_fraction = frames_in_floor / frames;
+  m.truth_on_floor_fraction = truth_on_floor / frames;
+  if (m.contact_flags > 0) {
+    m.airborne_contact_fraction = static_cast<double>(m.airborne_contact_flags) / m.contact_flags;
+  }
+  if (m.world_frames > 0) m.world_on_floor_fraction /= m.world_frames;
+
+  // Pred's floor: the last known plane against the truth's, and how far it moved once estimated.
+  std::vector<Eigen::Vector3d> estimated_normals;
+  for (const auto& [p, g] : matched) {
+    if (!p->ground.has_value() || !p->ground->plane.has_value()) continue;
+    const GroundState state = p->ground->state;
+    if (state == GroundState::kEstimating) continue;
+    if (state == GroundState::kEstimated || !estimated_normals.empty()) {
+      estimated_normals.push_back(p->ground->plane->normal);
+    }
+    m.has_floor = true;
+    m.floor_normal_error_deg = AngleDeg(p->ground->plane->normal, g->ground->plane->normal);
+    m.floor_offset_error_mm = p->ground->plane->offset_mm - g->ground->plane->offset_mm;
+  }
+  for (size_t a = 0; a < estimated_normals.size(); ++a) {
+    for (size_t b = a + 1; b < estimated_normals.size(); ++b) {
+      m.floor_normal_max_movement_deg = std::max(
+          m.floor_normal_max_movement_deg, AngleDeg(estimated_normals[a], estimated_normals[b]));
+    }
+  }
+  return m;
+}
+
+}  // namespace
 
 StatusOr<SequenceMetrics> EvaluateSequence(const std::vector<SkeletonPose>& pred,
                                            const std::vector<SkeletonPose>& truth,
@@ -67,7 +187,7 @@ StatusOr<SequenceMetrics> EvaluateSequence(const std::vector<SkeletonPose>& pred
   SequenceMetrics m;
   m.truth_frames = static_cast<int>(truth.size());
   // Matched pairs in truth order, with their frame numbers for the acceleration error.
-  std::vector<std::pair<const SkeletonPose*, const SkeletonPose*>> matched;
+  MatchedPairs matched;
   std::map<int64_t, bool> truth_frames;
   for (const SkeletonPose& g : truth) {
     truth_frames[g.frame] = true;
@@ -149,6 +269,18 @@ StatusOr<SequenceMetrics> EvaluateSequence(const std::vector<SkeletonPose>& pred
     ++bones;
   }
   m.bone_length_std_mean_mm /= bones;
+
+  std::vector<Joints3D> pred_root_relative, truth_root_relative;
+  bool truth_has_floor = true;
+  for (const auto& [p, g] : matched) {
+    pred_root_relative.push_back(RootRelative(p->joints_3d_global_mm));
+    truth_root_relative.push_back(RootRelative(g->joints_3d_global_mm));
+    truth_has_floor = truth_has_floor && g->ground.has_value() && g->ground->plane.has_value();
+  }
+  VNECT_ASSIGN_OR_RETURN(const double pred_stature_mm, StatureMm(pred_root_relative));
+  VNECT_ASSIGN_OR_RETURN(const double truth_stature_mm, StatureMm(truth_root_relative));
+  m.size_ratio = pred_stature_mm / truth_stature_mm;
+  if (truth_has_floor) m.grounding = Grounding(matched, options);
   return m;
 }
 

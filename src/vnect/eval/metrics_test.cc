@@ -122,6 +122,154 @@ TEST(EvaluateSequence, BoneLengthStdIsPerBoneThenMeanAndMax) {
   EXPECT_NEAR(m->bone_length_std_mean_mm, 1.0 / 20.0, 1e-9);
 }
 
+TEST(EvaluateSequence, SizeRatioComparesStatures) {
+  std::vector<SkeletonPose> truth, pred;
+  for (int f = 0; f < 3; ++f) {
+    const Joints3D g = Shifted(SomePose(), {10.0 * f, 0, 3000});
+    Joints3D p = RootRelative(g);
+    for (Eigen::Vector3d& x : p) x = 1.05 * x + g[kRootJoint];  // 5 % larger, same place.
+    truth.push_back(PoseAt(f, g));
+    pred.push_back(PoseAt(f, p));
+  }
+  const auto m = EvaluateSequence(pred, truth);
+  ASSERT_TRUE(m.ok());
+  EXPECT_NEAR(m->size_ratio, 1.05, 1e-6);
+  EXPECT_FALSE(m->grounding.has_value());  // The truth has no floor.
+}
+
+// The truth's floor for the grounding tests: level, 1000 mm below the camera (y down), so a
+// point's height above it is 1000 − y.
+constexpr double kFloorBelowCameraMm = 1000.0;
+GroundEstimate TrueFloor() {
+  return {GroundState::kGiven, GroundPlane{-Eigen::Vector3d::UnitY(), kFloorBelowCameraMm}};
+}
+
+// SomePose 3 m away with the foot points at the given heights above the true floor, shifted
+// sideways by x_mm.
+Joints3D WithFeetAt(const std::array<double, kNumFootPoints>& heights_mm, double x_mm = 0.0) {
+  Joints3D p = Shifted(SomePose(), {x_mm, 0, 3000});
+  for (int k = 0; k < kNumFootPoints; ++k) {
+    p[kFootJoints[k]] = {x_mm + 100.0 * k, kFloorBelowCameraMm - heights_mm[k], 3000};
+  }
+  return p;
+}
+
+// kFootJoints order: r_ankle, r_toe, l_ankle, l_toe.
+TEST(EvaluateSequence, FootSkatingCountsOnlyTrueContactsAndMeasuresThePredsSlide) {
+  std::vector<SkeletonPose> truth, pred;
+  for (int f = 0; f < 5; ++f) {
+    // Truth: the right foot planted (ankle 90 mm, toe 40 mm up, still); the left ankle still but
+    // 200 mm up (too high for contact), the left toe on the floor but moving 20 mm per frame.
+    Joints3D g = WithFeetAt({90, 40, 200, 40});
+    g[kLeftToe].x() += 20.0 * f;
+    truth.push_back(PoseAt(f, g));
+    truth.back().ground = TrueFloor();
+    // Pred: the same, but every foot point slides 5 mm per frame along z and the right foot is
+    // 20 mm too high.
+    Joints3D p = g;
+    for (const Joint j : kFootJoints) p[j].z() += 5.0 * f;
+    p[kRightAnkle].y() -= 20.0;
+    p[kRightToe].y() -= 20.0;
+    pred.push_back(PoseAt(f, p));
+  }
+  const auto m = EvaluateSequence(pred, truth);
+  ASSERT_TRUE(m.ok()) << m.status().ToString();
+  ASSERT_TRUE(m->grounding.has_value());
+  const GroundingMetrics& g = *m->grounding;
+  // Contact samples: the right ankle and toe in frames 0–3 (frame 4 has no next frame).
+  EXPECT_EQ(g.contact_samples, 8);
+  EXPECT_NEAR(g.foot_skating_mm_per_frame, 5.0, 1e-9);
+  EXPECT_NEAR(g.truth_foot_skating_mm_per_frame, 0.0, 1e-9);
+  EXPECT_NEAR(g.planted_height_error_mm, 20.0, 1e-9);
+  EXPECT_NEAR(g.truth_on_floor_fraction, 0.0, 1e-12);  // Lowest foot point 40 mm up.
+  EXPECT_FALSE(g.has_contacts);
+  EXPECT_FALSE(g.has_floor);
+  EXPECT_EQ(g.world_frames, 0);
+}
+
+TEST(EvaluateSequence, ToePenetrationCountsToesDeeperThanTheTolerance) {
+  std::vector<SkeletonPose> truth, pred;
+  for (int f = 0; f < 4; ++f) {
+    truth.push_back(PoseAt(f, WithFeetAt({90, 20, 90, 20})));
+    truth.back().ground = TrueFloor();
+    // Frame 1: both toes 40 mm below the floor; frame 2: the right toe 20 mm below (tolerated)
+    // and the left ankle 50 mm below (not a toe).
+    const std::array<double, kNumFootPoints> heights =
+        f == 1 ? std::array<double, 4>{90, -40, 90, -40}
+               : f == 2 ? std::array<double, 4>{90, -20, -50, 20} : std::array<double, 4>{90, 20, 90, 20};
+    pred.push_back(PoseAt(f, WithFeetAt(heights)));
+  }
+  const GroundingMetrics g = *EvaluateSequence(pred, truth).value().grounding;
+  EXPECT_NEAR(g.toe_penetration_fraction, 2.0 / 8.0, 1e-12);
+  EXPECT_NEAR(g.toe_penetration_frame_fraction, 1.0 / 4.0, 1e-12);
+  EXPECT_NEAR(g.truth_on_floor_fraction, 1.0, 1e-12);  // Toes 20 mm up: within 30 mm.
+}
+
+TEST(EvaluateSequence, ContactsHeldInTheAirAreCounted) {
+  std::vector<SkeletonPose> truth, pred;
+  for (int f = 0; f < 4; ++f) {
+    // The right foot planted; the left foot lifts to 150 / 120 mm in frames 2 and 3.
+    const double left = f < 2 ? 30.0 : 150.0;
+    truth.push_back(PoseAt(f, WithFeetAt({90, 30, left + 50, left - 30})));
+    truth.back().ground = TrueFloor();
+    pred.push_back(truth.back());
+    pred.back().ground.reset();
+    // Pred holds every foot point in contact in every frame.
+    pred.back().contacts = FootContacts{true, true, true, true};
+  }
+  const GroundingMetrics g = *EvaluateSequence(pred, truth).value().grounding;
+  ASSERT_TRUE(g.has_contacts);
+  EXPECT_EQ(g.contact_flags, 16);
+  // The left ankle (200 mm) and toe (120 mm) in frames 2 and 3 are above 100 mm.
+  EXPECT_EQ(g.airborne_contact_flags, 4);
+  EXPECT_NEAR(g.airborne_contact_fraction, 4.0 / 16.0, 1e-12);
+}
+
+TEST(EvaluateSequence, FloorErrorAtTheEndAndTheNormalsLargestMovement) {
+  std::vector<SkeletonPose> truth, pred;
+  const auto tilted = [](double deg) {
+    return Eigen::AngleAxisd(deg * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
+           (-Eigen::Vector3d::UnitY());
+  };
+  // Pred's floor: estimating (a provisional plane 10° off, ignored), then estimated at +1°, −1°
+  // (2° apart) and finally +0.5° with an offset 25 mm above the truth's.
+  const std::vector<std::pair<GroundState, double>> states = {{GroundState::kEstimating, 10.0},
+                                                              {GroundState::kEstimated, 1.0},
+                                                              {GroundState::kEstimated, -1.0},
+                                                              {GroundState::kEstimated, 0.5}};
+  for (int f = 0; f < 4; ++f) {
+    truth.push_back(PoseAt(f, WithFeetAt({90, 30, 90, 30})));
+    truth.back().ground = TrueFloor();
+    pred.push_back(PoseAt(f, WithFeetAt({90, 30, 90, 30})));
+    const double offset = kFloorBelowCameraMm + (f == 3 ? 25.0 : 0.0);
+    pred.back().ground = GroundEstimate{states[f].first, GroundPlane{tilted(states[f].second), offset}};
+  }
+  const GroundingMetrics g = *EvaluateSequence(pred, truth).value().grounding;
+  ASSERT_TRUE(g.has_floor);
+  EXPECT_NEAR(g.floor_normal_error_deg, 0.5, 1e-9);
+  EXPECT_NEAR(g.floor_offset_error_mm, 25.0, 1e-9);
+  EXPECT_NEAR(g.floor_normal_max_movement_deg, 2.0, 1e-9);
+}
+
+TEST(EvaluateSequence, WorldFeetOnTheFloorWithinTheTolerance) {
+  std::vector<SkeletonPose> truth, pred;
+  // The pred's lowest world foot point at y = 10, −25, 50 (too high) and −40 (too low) mm.
+  const double lowest_y[] = {10, -25, 50, -40};
+  for (int f = 0; f < 4; ++f) {
+    truth.push_back(PoseAt(f, WithFeetAt({90, 30, 90, 30})));
+    truth.back().ground = TrueFloor();
+    pred.push_back(truth.back());
+    Joints3D world = SomePose();
+    for (int k = 0; k < kNumFootPoints; ++k) {
+      world[kFootJoints[k]] = {0, lowest_y[f] + 60.0 * (k % 2 == 0), 0};
+    }
+    pred.back().joints_3d_world_mm = world;
+  }
+  const GroundingMetrics g = *EvaluateSequence(pred, truth).value().grounding;
+  EXPECT_EQ(g.world_frames, 4);
+  EXPECT_NEAR(g.world_on_floor_fraction, 0.5, 1e-12);
+}
+
 TEST(EvaluateSequence, NoMatchingFrameIsAnError) {
   const std::vector<SkeletonPose> truth = {PoseAt(0, SomePose())};
   const std::vector<SkeletonPose> pred = {PoseAt(1, SomePose())};

@@ -1,10 +1,14 @@
 #include "vnect/eval/synthetic_observations.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+
+#include "vnect/eval/mocap_floor.h"
+#include "vnect/eval/stature.h"
 
 namespace vnect {
 namespace {
@@ -40,7 +44,96 @@ JointDraws Draw(std::mt19937_64& rng) {
   return d;
 }
 
+// The left/right pairs a swap exchanges: a leg below the hip, an arm below the shoulder.
+struct LimbPair {
+  std::array<Joint, 3> right, left;
+};
+constexpr std::array<LimbPair, 2> kSwapPairs = {{
+    {{kRightKnee, kRightAnkle, kRightToe}, {kLeftKnee, kLeftAnkle, kLeftToe}},
+    {{kRightElbow, kRightWrist, kRightHand}, {kLeftElbow, kLeftWrist, kLeftHand}},
+}};
+
+// Swaps draw from their own stream (seeded from the seed and this tag), one uniform per pair and
+// frame, so that they do not move the draws of the joints' noise above.
+constexpr uint64_t kSwapStreamTag = 0x5357'4150;  // "SWAP".
+
+// An event that, once started, lasts `run_frames` frames (overlapping runs merge). It starts in
+// a frame with probability 1 − (1 − rate)^(1/run_frames), so that a frame is inside a run (one
+// started in the last run_frames frames) with probability `rate`: the rate keeps its meaning
+// whatever the run length, and a run of 1 is the plain per-frame event (start probability = rate
+// exactly, so the uniform draws decide as they always have).
+class RunEvent {
+ public:
+  RunEvent(double rate, int run_frames)
+      : start_probability_(run_frames == 1 ? rate
+                                           : 1.0 - std::pow(1.0 - rate, 1.0 / run_frames)),
+        run_frames_(run_frames) {}
+
+  // Whether frame k is inside a run, given the frame's uniform draw u in [0, 1).
+  bool Active(int64_t k, double u) {
+    if (u < start_probability_) until_ = std::max(until_, k + run_frames_);
+    return k < until_;
+  }
+
+ private:
+  double start_probability_;
+  int run_frames_;
+  int64_t until_ = 0;  // First frame after the current run.
+};
+
 }  // namespace
+
+std::span<const NamedSynthNoise> SynthNoiseSettings() {
+  static const std::vector<NamedSynthNoise> settings = [] {
+    const SynthNoiseOptions base;
+    // Every noise level (σs, outlier and missing rates) times `factor`.
+    const auto scaled = [&base](double factor) {
+      SynthNoiseOptions o = base;
+      o.keypoint_sigma_px *= factor;
+      o.joint_sigma_xy_mm *= factor;
+      o.joint_sigma_z_mm *= factor;
+      o.outlier_rate *= factor;
+      o.missing_rate *= factor;
+      return o;
+    };
+    SynthNoiseOptions correlated = base;
+    correlated.temporal_correlation = 0.9;
+    SynthNoiseOptions outliers = base;
+    outliers.outlier_rate = 0.10;
+    outliers.swap_rate = 0.05;
+    outliers.swap_run_frames = 3;
+    SynthNoiseOptions small = base, large = base;
+    small.p_l_scale = 0.9;
+    large.p_l_scale = 1.1;
+    SynthNoiseOptions missing = base;
+    missing.missing_rate = 0.10;
+    missing.missing_run_frames = 8;
+    return std::vector<NamedSynthNoise>{
+        {"default", "the documented defaults", base},
+        {"half", "every σ and rate ×0.5 (2 px, 12.5/25 mm, 1.5 % outliers, 1 % missing)",
+         scaled(0.5)},
+        {"double", "every σ and rate ×2 (8 px, 50/100 mm, 6 % outliers, 4 % missing)",
+         scaled(2.0)},
+        {"correlated", "AR(1) correlation 0.9 instead of 0.5 (slowly drifting errors)",
+         correlated},
+        {"outliers", "10 % outliers; legs and arms each swapped in 5 % of frames, runs of 3",
+         outliers},
+        {"scale-0.9", "P^L 10 % too small", small},
+        {"scale-1.1", "P^L 10 % too large", large},
+        {"missing", "10 % of joints missing, in runs of 8 frames (occlusion)", missing},
+    };
+  }();
+  return settings;
+}
+
+StatusOr<SynthNoiseOptions> SynthNoiseByName(std::string_view name) {
+  std::string names;
+  for (const NamedSynthNoise& setting : SynthNoiseSettings()) {
+    if (setting.name == name) return setting.options;
+    names += (names.empty() ? "" : ", ") + std::string(setting.name);
+  }
+  return NotFoundError("no noise setting '" + std::string(name) + "' (there are: " + names + ")");
+}
 
 Status SynthCameraOptions::Validate() const {
   if (!(vertical_fov_deg > 0 && vertical_fov_deg < 180)) {
@@ -69,6 +162,13 @@ Status SynthNoiseOptions::Validate() const {
   }
   if (!Probability(outlier_rate) || !Probability(missing_rate)) {
     return InvalidArgumentError("outlier and missing rates must be in [0, 1]");
+  }
+  if (missing_run_frames < 1 || swap_run_frames < 1) {
+    return InvalidArgumentError("missing and swap run lengths must be >= 1 frame");
+  }
+  if (!Probability(swap_rate)) return InvalidArgumentError("swap rate must be in [0, 1]");
+  if (!(p_l_scale >= 0.5 && p_l_scale <= 2.0)) {
+    return InvalidArgumentError("P^L scale must be in [0.5, 2], got " + std::to_string(p_l_scale));
   }
   if (!NonNegative(outlier_min_px) || !(outlier_max_px >= outlier_min_px) ||
       !NonNegative(outlier_min_mm) || !(outlier_max_mm >= outlier_min_mm)) {
@@ -146,6 +246,13 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
   VNECT_ASSIGN_OR_RETURN(const CameraPlacement placement,
                          PlaceCamera(clip.frames_mm, camera, options.camera));
 
+  VNECT_ASSIGN_OR_RETURN(const double floor_y_mm, MocapFloorHeightMm(clip));
+  const Eigen::Vector3d up_in_world = Eigen::Vector3d::UnitY();
+  // World points at height floor_y_mm, p_cam = R (p_world − c): n = R·up, d = c_y − floor_y.
+  GroundPlane floor;
+  floor.normal = placement.cam_from_world_rotation * up_in_world;
+  floor.offset_mm = placement.camera_in_world_mm.y() - floor_y_mm;
+
   const double clip_fps = 1.0 / clip.frame_time_s;
   const double fps = options.fps > 0 ? std::min(options.fps, clip_fps) : clip_fps;
 
@@ -157,8 +264,13 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
                                  noise.joint_sigma_z_mm);
   std::array<Eigen::Vector2d, kNumJoints> error_2d;  // AR(1) states, px.
   std::array<Eigen::Vector3d, kNumJoints> error_3d;  // mm.
+  std::vector<RunEvent> missing(kNumJoints, RunEvent(noise.missing_rate, noise.missing_run_frames));
+  std::seed_seq swap_seed{noise.seed, kSwapStreamTag};
+  std::mt19937_64 swap_rng(swap_seed);
+  std::uniform_real_distribution<double> swap_uniform;
+  std::vector<RunEvent> swaps(kSwapPairs.size(), RunEvent(noise.swap_rate, noise.swap_run_frames));
 
-  SyntheticSequence out{camera, fps, {}, {}};
+  SyntheticSequence out{camera, fps, {}, {}, floor, floor_y_mm, 0.0};
   for (int64_t k = 0;; ++k) {
     const int64_t source = std::llround(static_cast<double>(k) * clip_fps / fps);
     if (source >= static_cast<int64_t>(clip.frames_mm.size())) break;
@@ -174,6 +286,7 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
                                      (clip.frames_mm[source][j] - placement.camera_in_world_mm);
     }
     truth.root_mm = truth.joints_3d_global_mm[kRootJoint];
+    truth.ground = GroundEstimate{GroundState::kGiven, floor};
     for (int j = 0; j < kNumJoints; ++j) {
       truth.joints_3d_mm[j] = truth.joints_3d_global_mm[j] - truth.root_mm;
       truth.joint_rotations[j].setIdentity();
@@ -194,13 +307,13 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
       }
       Keypoint2D& kp = obs.keypoints_2d[j];
       Eigen::Vector3d& p3 = obs.joints_3d_mm[j];
-      if (d.missing_u < noise.missing_rate) {
+      if (missing[j].Active(k, d.missing_u)) {
         kp = {Eigen::Vector2d::Zero(), 0.0};
         p3.setZero();
         continue;
       }
       kp.px = camera.Project(truth.joints_3d_global_mm[j]) + error_2d[j];
-      p3 = truth.joints_3d_mm[j] + error_3d[j];
+      p3 = noise.p_l_scale * truth.joints_3d_mm[j] + error_3d[j];
       kp.confidence = 0.7 + 0.3 * d.confidence_u;
       if (d.outlier_u < noise.outlier_rate) {
         const double px =
@@ -215,9 +328,20 @@ StatusOr<SyntheticSequence> Synthesize(const MocapClip& clip, const SynthOptions
       }
       if (j == kRootJoint) p3.setZero();  // P^L is root-relative by definition.
     }
+    for (size_t pair = 0; pair < kSwapPairs.size(); ++pair) {
+      if (!swaps[pair].Active(k, swap_uniform(swap_rng))) continue;
+      for (size_t i = 0; i < kSwapPairs[pair].right.size(); ++i) {
+        const Joint r = kSwapPairs[pair].right[i], l = kSwapPairs[pair].left[i];
+        std::swap(obs.keypoints_2d[r], obs.keypoints_2d[l]);
+        std::swap(obs.joints_3d_mm[r], obs.joints_3d_mm[l]);
+      }
+    }
     out.observations.push_back(obs);
     out.truth.push_back(truth);
   }
+  std::vector<Joints3D> truth_root_relative;
+  for (const SkeletonPose& pose : out.truth) truth_root_relative.push_back(pose.joints_3d_mm);
+  VNECT_ASSIGN_OR_RETURN(out.stature_mm, StatureMm(truth_root_relative));
   return out;
 }
 

@@ -1,8 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <string_view>
 #include <vector>
 
+#include "vnect/core/ground.h"
 #include "vnect/core/observation.h"
 #include "vnect/core/pose.h"
 #include "vnect/core/status.h"
@@ -40,6 +43,15 @@ struct SynthCameraOptions {
 // * Missing joints (occlusion, out of the crop), 2 % of joints per frame: confidence 0; their
 //   numbers are written as 0 and carry no information. The pelvis's 3D stays 0 (root-relative).
 // * Confidence of a normal joint: uniform in [0.7, 1.0].
+// Off by default (the settings of SynthNoiseSettings() turn them on):
+// * Missing joints in runs (occlusion lasts): a missing joint stays missing for
+//   missing_run_frames frames; missing_rate stays the fraction of joint-frames missing.
+// * A systematic scale error of P^L: real networks' root-relative 3D is too small or too large
+//   for a person unlike their training subjects (height-normalised training data, §4.1).
+// * Left/right swaps: in a frame, the observed 2D, 3D and confidence of a left/right limb pair
+//   (the legs below the hips: knee, ankle, toe; the arms below the shoulders: elbow, wrist, hand)
+//   are exchanged, as networks confuse the limbs of a person seen from the side. The hips and
+//   shoulders stay: the torso anchors the network's left and right.
 struct SynthNoiseOptions {
   double keypoint_sigma_px = 4.0;     // 2D Gaussian σ per axis, px; >= 0.
   double joint_sigma_xy_mm = 25.0;    // 3D Gaussian σ along camera x and y, mm; >= 0.
@@ -48,11 +60,28 @@ struct SynthNoiseOptions {
   double outlier_rate = 0.03;         // Probability per joint and frame, [0, 1].
   double outlier_min_px = 40.0, outlier_max_px = 120.0;   // 2D outlier displacement range.
   double outlier_min_mm = 150.0, outlier_max_mm = 400.0;  // 3D outlier displacement range.
-  double missing_rate = 0.02;  // Probability per joint and frame, [0, 1].
+  double missing_rate = 0.02;  // Fraction of joint-frames missing, [0, 1].
+  int missing_run_frames = 1;  // Each missing joint stays missing this many frames, >= 1.
+  double p_l_scale = 1.0;      // P^L multiplied by this before its noise, [0.5, 2].
+  double swap_rate = 0.0;      // Fraction of frames with a pair swapped, per pair (legs, arms), [0, 1].
+  int swap_run_frames = 1;     // Each swap lasts this many frames, >= 1.
   uint64_t seed = 1;           // Same seed, same options, same clip: same output.
 
   Status Validate() const;
 };
+
+// A named noise setting of `vnect synth --noise NAME` (docs/data_formats.md lists them): the
+// evaluation holds the back end to all of them so that it is not tuned to one noise model.
+struct NamedSynthNoise {
+  std::string_view name;
+  std::string_view description;  // One line: what differs from "default".
+  SynthNoiseOptions options;     // Seed 1; callers set their own.
+};
+
+// Every named setting, "default" first.
+std::span<const NamedSynthNoise> SynthNoiseSettings();
+// The setting called `name`; NotFound lists the names.
+StatusOr<SynthNoiseOptions> SynthNoiseByName(std::string_view name);
 
 struct SynthOptions {
   SynthCameraOptions camera;
@@ -69,8 +98,12 @@ struct SyntheticSequence {
   PinholeCamera camera;
   double fps = 0.0;                       // The output rate used.
   std::vector<Observation> observations;  // What `vnect fit` reads.
-  // Exact poses: joints_3d_global_mm (camera space), root_mm, joints_3d_mm; rotations identity.
+  // Exact poses: joints_3d_global_mm (camera space), root_mm, joints_3d_mm, ground (the true
+  // floor, state "given"); rotations identity.
   std::vector<SkeletonPose> truth;
+  GroundPlane floor_in_cam;  // The true floor (eval/mocap_floor.h) in camera space.
+  double floor_in_world_y_mm = 0.0;  // The same floor as a height in the clip's Y-up world.
+  double stature_mm = 0.0;  // The clip's stature (eval/stature.h): what --person-height-mm means.
 };
 
 // Places the camera for a clip (exposed for tests): camera space from the clip's world.

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
+
+#include "vnect/eval/mocap_floor.h"
+#include "vnect/eval/stature.h"
 
 namespace vnect {
 namespace {
@@ -136,6 +141,191 @@ TEST(Synthesize, DefaultNoiseHasTheDocumentedStatistics) {
   EXPECT_NEAR(lag1 / (seq->truth.size() * 16.0), 0.5, 0.12);
 }
 
+// The joint that a left/right swap exchanges `j` with, or `j` itself.
+Joint Mirror(Joint j) {
+  switch (j) {
+    case kRightKnee: return kLeftKnee;
+    case kLeftKnee: return kRightKnee;
+    case kRightAnkle: return kLeftAnkle;
+    case kLeftAnkle: return kRightAnkle;
+    case kRightToe: return kLeftToe;
+    case kLeftToe: return kRightToe;
+    case kRightElbow: return kLeftElbow;
+    case kLeftElbow: return kRightElbow;
+    case kRightWrist: return kLeftWrist;
+    case kLeftWrist: return kRightWrist;
+    case kRightHand: return kLeftHand;
+    case kLeftHand: return kRightHand;
+    default: return j;
+  }
+}
+
+bool SameJoint(const Observation& a, Joint ja, const Observation& b, Joint jb) {
+  return a.keypoints_2d[ja].px == b.keypoints_2d[jb].px &&
+         a.keypoints_2d[ja].confidence == b.keypoints_2d[jb].confidence &&
+         a.joints_3d_mm[ja] == b.joints_3d_mm[jb];
+}
+
+// Swaps exchange whole limbs (2D, 3D and confidence), at the rate asked, in runs of the length
+// asked, and leave every other number as it was without swaps (their draws come from their own
+// stream).
+TEST(Synthesize, SwapsExchangeLimbPairsInRunsWithoutMovingOtherDraws) {
+  const MocapClip clip = LoadShared("more/bandai_namco/dataset-1_dance-short_normal_001.bvh");
+  SynthOptions options;
+  const auto plain = Synthesize(clip, options);
+  options.noise.swap_rate = 0.2;
+  options.noise.swap_run_frames = 3;
+  const auto swapped = Synthesize(clip, options);
+  ASSERT_TRUE(plain.ok() && swapped.ok());
+  ASSERT_EQ(plain->observations.size(), swapped->observations.size());
+  const size_t n = plain->observations.size();
+  std::vector<bool> legs(n), arms(n);
+  for (size_t f = 0; f < n; ++f) {
+    const Observation& a = plain->observations[f];
+    const Observation& b = swapped->observations[f];
+    // A pair is swapped if any of its joints changed (a joint missing on both sides looks the
+    // same either way).
+    const auto changed = [&a, &b](std::initializer_list<Joint> joints) {
+      for (const Joint j : joints) {
+        if (!SameJoint(a, j, b, j)) return true;
+      }
+      return false;
+    };
+    legs[f] = changed({kLeftKnee, kLeftAnkle, kLeftToe, kRightKnee, kRightAnkle, kRightToe});
+    arms[f] = changed({kLeftElbow, kLeftWrist, kLeftHand, kRightElbow, kRightWrist, kRightHand});
+    for (int j = 0; j < kNumJoints; ++j) {
+      const bool leg = j == kRightKnee || j == kLeftKnee || j == kRightAnkle || j == kLeftAnkle ||
+                       j == kRightToe || j == kLeftToe;
+      const bool arm = j == kRightElbow || j == kLeftElbow || j == kRightWrist ||
+                       j == kLeftWrist || j == kRightHand || j == kLeftHand;
+      const bool exchanged = (leg && legs[f]) || (arm && arms[f]);
+      EXPECT_TRUE(SameJoint(a, exchanged ? Mirror(Joint(j)) : Joint(j), b, Joint(j)))
+          << "frame " << f << " joint " << kJointName[j];
+    }
+  }
+  for (const std::vector<bool>* pair : {&legs, &arms}) {
+    const double rate = std::count(pair->begin(), pair->end(), true) / static_cast<double>(n);
+    EXPECT_NEAR(rate, 0.2, 0.04);
+    // Every run lasts at least 3 frames (overlapping runs merge), unless the clip ends it.
+    size_t run = 0;
+    for (size_t f = 0; f < n; ++f) {
+      if ((*pair)[f]) ++run;
+      if (run > 0 && (!(*pair)[f] || f + 1 == n)) {
+        if (f + 1 < n) EXPECT_GE(run, 3u) << "run ending at frame " << f;
+        run = 0;
+      }
+    }
+  }
+}
+
+// Missing joints in runs: the same fraction missing, every run at least as long as asked, and the
+// joints that are seen carry the same noise as without runs.
+TEST(Synthesize, MissingRunsKeepTheRateAndTheirLength) {
+  const MocapClip clip = LoadShared("more/bandai_namco/dataset-1_dance-short_normal_001.bvh");
+  SynthOptions options;
+  options.noise.missing_rate = 0.1;
+  const auto single = Synthesize(clip, options);
+  options.noise.missing_run_frames = 8;
+  const auto runs = Synthesize(clip, options);
+  ASSERT_TRUE(single.ok() && runs.ok());
+  const size_t n = runs->observations.size();
+  int missing = 0, seen_in_both = 0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    size_t run = 0;
+    for (size_t f = 0; f < n; ++f) {
+      const bool gone = runs->observations[f].keypoints_2d[j].confidence == 0.0;
+      missing += gone ? 1 : 0;
+      if (gone) ++run;
+      if (run > 0 && (!gone || f + 1 == n)) {
+        if (!gone) EXPECT_GE(run, 8u) << kJointName[j] << " run ending at frame " << f;
+        run = 0;
+      }
+      if (!gone && single->observations[f].keypoints_2d[j].confidence > 0.0) {
+        ++seen_in_both;
+        EXPECT_TRUE(SameJoint(single->observations[f], Joint(j), runs->observations[f], Joint(j)));
+      }
+    }
+  }
+  EXPECT_NEAR(missing / static_cast<double>(n * kNumJoints), 0.1, 0.01);
+  EXPECT_GT(seen_in_both, 0.7 * n * kNumJoints);
+}
+
+TEST(Synthesize, PlScaleMultipliesTheRootRelative3dOnly) {
+  const MocapClip clip = LoadShared("bandai_namco/dataset-1_run_normal_001.bvh");
+  SynthOptions options = NoiseFree();
+  options.noise.p_l_scale = 1.1;
+  const auto seq = Synthesize(clip, options);
+  ASSERT_TRUE(seq.ok());
+  for (size_t f = 0; f < seq->truth.size(); ++f) {
+    for (int j = 0; j < kNumJoints; ++j) {
+      const Observation& o = seq->observations[f];
+      EXPECT_NEAR((o.joints_3d_mm[j] - 1.1 * seq->truth[f].joints_3d_mm[j]).norm(), 0.0, 1e-9);
+      EXPECT_NEAR(
+          (o.keypoints_2d[j].px - seq->camera.Project(seq->truth[f].joints_3d_global_mm[j])).norm(),
+          0.0, 1e-9);
+    }
+  }
+}
+
+// The truth's floor is the clip's (MocapFloorHeightMm) carried into camera space: every truth
+// joint's height above it is the mocap joint's world height above the floor.
+TEST(Synthesize, TruthCarriesTheClipsFloorInCameraSpace) {
+  const MocapClip clip = LoadShared("cmu/131_03.bvh");  // 120 fps, resampled to 30.
+  const auto seq = Synthesize(clip, NoiseFree());
+  ASSERT_TRUE(seq.ok());
+  const auto floor_y = MocapFloorHeightMm(clip);
+  ASSERT_TRUE(floor_y.ok());
+  EXPECT_EQ(seq->floor_in_world_y_mm, *floor_y);
+  EXPECT_NEAR(seq->floor_in_cam.normal.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(seq->floor_in_cam.normal.y(), -1.0, 1e-12);  // Level camera, y down.
+  for (size_t k = 0; k < seq->truth.size(); ++k) {
+    const SkeletonPose& truth = seq->truth[k];
+    ASSERT_TRUE(truth.ground.has_value() && truth.ground->plane.has_value());
+    EXPECT_EQ(truth.ground->state, GroundState::kGiven);
+    const size_t source = 4 * k;  // 120 → 30 fps.
+    for (const Joint j : {kRightToe, kLeftAnkle, kHeadTop}) {
+      EXPECT_NEAR(truth.ground->plane->HeightMm(truth.joints_3d_global_mm[j]),
+                  clip.frames_mm[source][j].y() - *floor_y, 1e-6);
+    }
+  }
+  // The stature is the truth's skeleton's (eval/stature.h), a person's.
+  std::vector<Joints3D> joints;
+  for (const SkeletonPose& truth : seq->truth) joints.push_back(truth.joints_3d_mm);
+  EXPECT_DOUBLE_EQ(seq->stature_mm, StatureMm(joints).value());
+  EXPECT_GT(seq->stature_mm, 1400.0);
+  EXPECT_LT(seq->stature_mm, 2000.0);
+}
+
+TEST(SynthNoiseSettings, NamesResolveToValidDistinctSettings) {
+  const auto settings = SynthNoiseSettings();
+  ASSERT_GE(settings.size(), 8u);
+  EXPECT_EQ(settings[0].name, "default");
+  std::set<std::string_view> names;
+  for (const NamedSynthNoise& setting : settings) {
+    EXPECT_TRUE(names.insert(setting.name).second) << setting.name;
+    EXPECT_TRUE(setting.options.Validate().ok()) << setting.name;
+    const auto by_name = SynthNoiseByName(setting.name);
+    ASSERT_TRUE(by_name.ok());
+    EXPECT_EQ(by_name->keypoint_sigma_px, setting.options.keypoint_sigma_px);
+  }
+  for (const char* name : {"default", "half", "double", "correlated", "outliers", "scale-0.9",
+                           "scale-1.1", "missing"}) {
+    EXPECT_TRUE(names.count(name)) << name;
+  }
+  const SynthNoiseOptions base;
+  EXPECT_EQ(SynthNoiseByName("default")->joint_sigma_z_mm, base.joint_sigma_z_mm);
+  EXPECT_EQ(SynthNoiseByName("half")->joint_sigma_z_mm, 0.5 * base.joint_sigma_z_mm);
+  EXPECT_EQ(SynthNoiseByName("double")->outlier_rate, 2.0 * base.outlier_rate);
+  EXPECT_EQ(SynthNoiseByName("correlated")->temporal_correlation, 0.9);
+  EXPECT_GT(SynthNoiseByName("outliers")->swap_rate, 0.0);
+  EXPECT_EQ(SynthNoiseByName("scale-0.9")->p_l_scale, 0.9);
+  EXPECT_EQ(SynthNoiseByName("scale-1.1")->p_l_scale, 1.1);
+  EXPECT_GT(SynthNoiseByName("missing")->missing_run_frames, 1);
+  const auto unknown = SynthNoiseByName("loud");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.status().message().find("scale-1.1"), std::string::npos);
+}
+
 TEST(SynthOptions, ValidateRejectsBadValues) {
   EXPECT_TRUE(SynthOptions{}.Validate().ok());
   SynthOptions bad;
@@ -146,6 +336,18 @@ TEST(SynthOptions, ValidateRejectsBadValues) {
   EXPECT_FALSE(bad.Validate().ok());
   bad = {};
   bad.noise.temporal_correlation = 1.0;
+  EXPECT_FALSE(bad.Validate().ok());
+  bad = {};
+  bad.noise.p_l_scale = 0.4;
+  EXPECT_FALSE(bad.Validate().ok());
+  bad = {};
+  bad.noise.swap_rate = -0.1;
+  EXPECT_FALSE(bad.Validate().ok());
+  bad = {};
+  bad.noise.missing_run_frames = 0;
+  EXPECT_FALSE(bad.Validate().ok());
+  bad = {};
+  bad.noise.swap_run_frames = 0;
   EXPECT_FALSE(bad.Validate().ok());
 }
 
