@@ -1,7 +1,12 @@
-// The back end against the raw per-frame baseline on every shared mocap clip (issue 2's "must
-// show"): synthesize CNN-like observations at the default noise, run `vnect fit`'s pipeline and
-// its --raw baseline, evaluate both against the exact mocap.
+// The back end against the raw per-frame baseline on the shared mocap clips: synthesize CNN-like
+// observations, run `vnect fit`'s pipeline (SkeletonTracker, calibrated from the first 100 frames)
+// and its --raw baseline, evaluate both against the exact mocap. scripts/grounding_table.sh makes
+// the same measurement on every clip under every noise setting (tables in the README).
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -26,13 +31,31 @@ std::vector<std::string> AllClips() {
   return clips;
 }
 
-class BackendAccuracy : public ::testing::TestWithParam<std::string> {};
+std::string TestName(const std::string& path, size_t index) {
+  std::string name = std::filesystem::path(path).stem().string();
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name + "_" + std::to_string(index);
+}
 
-TEST_P(BackendAccuracy, FittedBeatsRawOnEveryClip) {
-  auto clip = LoadMocapClip(GetParam());
-  ASSERT_TRUE(clip.ok()) << clip.status().ToString();
-  auto sequence = Synthesize(*clip, SynthOptions());
-  ASSERT_TRUE(sequence.ok()) << sequence.status().ToString();
+struct Comparison {
+  SequenceMetrics raw, fit;
+  double stature_mm = 0;
+};
+
+// synth (the named noise) -> raw baseline and tracker -> eval, as scripts/grounding_table.sh runs
+// `vnect synth`, `vnect fit --raw` and `vnect fit [--person-height-mm]`. With `true_height` the
+// tracker is given the clip's stature (the skeleton scaled to it), without it keeps P^L's scale.
+Comparison Compare(const std::string& path, const std::string& noise, bool true_height) {
+  Comparison out;
+  auto clip = LoadMocapClip(path);
+  CHECK(clip.ok()) << clip.status().ToString();
+  SynthOptions synth;
+  synth.noise = SynthNoiseByName(noise).value();
+  auto sequence = Synthesize(*clip, synth);
+  CHECK(sequence.ok()) << sequence.status().ToString();
+  out.stature_mm = sequence->stature_mm;
 
   std::vector<SkeletonPose> raw, fitted;
   for (const Observation& o : sequence->observations) {
@@ -40,36 +63,123 @@ TEST_P(BackendAccuracy, FittedBeatsRawOnEveryClip) {
   }
   SkeletonTrackerOptions options;
   options.camera = sequence->camera;
+  if (true_height) {
+    options.person_height_mm = sequence->stature_mm;
+    options.calibration_keeps_observed_scale = false;
+  }
   auto tracker = SkeletonTracker::Create(options).value();
   const size_t calibration = std::min<size_t>(100, sequence->observations.size());
-  ASSERT_TRUE(tracker->CalibrateFrom(std::span(sequence->observations.data(), calibration)).ok());
+  CHECK(tracker->CalibrateFrom(std::span(sequence->observations.data(), calibration)).ok());
   for (const Observation& o : sequence->observations) {
     auto pose = tracker->Process(o);
-    ASSERT_TRUE(pose.ok()) << pose.status().ToString();
+    CHECK(pose.ok()) << pose.status().ToString();
     fitted.push_back(*pose);
   }
-  const SequenceMetrics r = EvaluateSequence(raw, sequence->truth).value();
-  const SequenceMetrics f = EvaluateSequence(fitted, sequence->truth).value();
-  std::printf("| %s | %zu | %.1f / %.1f | %.1f / %.1f | %.3f / %.3f | %.1f / %.1f | %.3f |\n",
-              std::filesystem::path(GetParam()).filename().c_str(), fitted.size(), r.mpjpe_mm,
+  out.raw = EvaluateSequence(raw, sequence->truth).value();
+  out.fit = EvaluateSequence(fitted, sequence->truth).value();
+  return out;
+}
+
+class BackendAccuracy : public ::testing::TestWithParam<std::string> {};
+
+// Issue 2's "must show", at the default noise, on every clip (37 of 37 since the unbiased
+// calibration; the thinnest margin is the back flip's acceleration ratio, ~3.1).
+TEST_P(BackendAccuracy, MeetsIssue2OnEveryClip) {
+  const Comparison c = Compare(GetParam(), "default", /*true_height=*/false);
+  const SequenceMetrics& r = c.raw;
+  const SequenceMetrics& f = c.fit;
+  std::printf("| %s | %d | %.1f / %.1f | %.1f / %.1f | %.3f / %.3f | %.4f |\n",
+              std::filesystem::path(GetParam()).filename().c_str(), f.matched_frames, r.mpjpe_mm,
               f.mpjpe_mm, r.accel_error_mm_per_frame2, f.accel_error_mm_per_frame2, r.pck, f.pck,
-              r.root_relative_mpjpe_mm, f.root_relative_mpjpe_mm, f.bone_length_std_max_mm);
-  // What holds on every clip today. Issue 2 asks for more (accel. >= 3x better, MPJPE and PCK
-  // better than raw on every clip); that holds on 26 of 37 clips (docs/fitting.md has the table
-  // from scripts/backend_table.sh and what fails). These bounds catch regressions such as the
-  // depth running away (MPJPE tens of metres) that earlier versions showed.
-  EXPECT_LT(f.accel_error_mm_per_frame2, r.accel_error_mm_per_frame2);
-  EXPECT_LT(f.mpjpe_mm, 4.0 * r.mpjpe_mm);
+              f.bone_length_std_max_mm);
+  EXPECT_LE(3.0 * f.accel_error_mm_per_frame2, r.accel_error_mm_per_frame2);
+  EXPECT_LT(f.mpjpe_mm, r.mpjpe_mm);
+  EXPECT_GT(f.pck, r.pck);
   EXPECT_LE(f.bone_length_std_max_mm, 0.1);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedClips, BackendAccuracy, ::testing::ValuesIn(AllClips()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = std::filesystem::path(info.param).stem().string();
-                           for (char& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name + "_" + std::to_string(info.index);
+                           return TestName(info.param, info.index);
+                         });
+
+// Issue 13's "must show" on a few clips (two walks, a person standing and waving, the back flip)
+// at a harder noise setting than the default, with and without the true stature.
+struct GroundingCase {
+  std::string clip;  // Under VNECT_DATA_DIR/bvh.
+  bool true_height;
+};
+
+void PrintTo(const GroundingCase& c, std::ostream* os) {
+  *os << c.clip << (c.true_height ? " with the true height" : "");
+}
+
+class Grounding : public ::testing::TestWithParam<GroundingCase> {};
+
+// The harder setting: more outliers and left/right limb swaps (SynthNoiseSettings).
+constexpr char kHardNoise[] = "outliers";
+
+TEST_P(Grounding, MeetsIssue13AtAHarderNoise) {
+  const Comparison c = Compare(std::string(VNECT_DATA_DIR) + "/bvh/" + GetParam().clip, kHardNoise,
+                               GetParam().true_height);
+  const SequenceMetrics& r = c.raw;
+  const SequenceMetrics& f = c.fit;
+  ASSERT_TRUE(f.grounding.has_value());
+  const GroundingMetrics& g = *f.grounding;
+  std::printf("%s%s: MPJPE %.1f / %.1f, depth %.0f / %.0f, accel %.1f / %.1f, PCK %.3f / %.3f, "
+              "FS %.1f (truth %.1f, %d samples), toes in floor %.3f, size %.4f\n",
+              GetParam().clip.c_str(), GetParam().true_height ? " (true height)" : "", r.mpjpe_mm,
+              f.mpjpe_mm, r.root_depth_error_mm, f.root_depth_error_mm,
+              r.accel_error_mm_per_frame2, f.accel_error_mm_per_frame2, r.pck, f.pck,
+              g.foot_skating_mm_per_frame, g.truth_foot_skating_mm_per_frame, g.contact_samples,
+              g.toe_penetration_frame_fraction, f.size_ratio);
+  // What today's back end (before issue 13) meets on these clips. With the true height it is
+  // worse than raw on MPJPE and root depth, and misses the 3x acceleration ratio (the height path
+  // retargets P^L onto default proportions; README, "Grounding and other noise").
+  EXPECT_LT(f.accel_error_mm_per_frame2, r.accel_error_mm_per_frame2);
+  EXPECT_LE(f.bone_length_std_max_mm, 0.1);
+  if (GetParam().true_height) {
+    EXPECT_NEAR(f.size_ratio, 1.0, 0.02);
+  } else {
+    EXPECT_LE(3.0 * f.accel_error_mm_per_frame2, r.accel_error_mm_per_frame2);
+    EXPECT_GE(f.pck, r.pck);
+  }
+  // The truth's own feet meet the contact rule (a check on the true floor).
+  EXPECT_GT(g.contact_samples, 0);
+  EXPECT_LT(g.truth_foot_skating_mm_per_frame, 10.0);
+
+  // Issue 13's back end is recognised by its output: foot contacts in the pose.
+  if (!g.has_contacts) {
+    GTEST_SKIP() << "the back end outputs no foot contacts yet, so issue 13's thresholds are not "
+                    "asserted (MPJPE and root depth <= 0.8x raw, accel. <= raw / 3, PCK >= raw, "
+                    "FS <= 25 mm/frame, toes > 3 cm in the floor in <= 1 % of frames, no contact "
+                    "in the air); today: FS "
+                 << g.foot_skating_mm_per_frame << " mm/frame, MPJPE fit/raw "
+                 << f.mpjpe_mm / r.mpjpe_mm;
+  }
+  EXPECT_LE(3.0 * f.accel_error_mm_per_frame2, r.accel_error_mm_per_frame2);
+  EXPECT_GE(f.pck, r.pck);
+  EXPECT_LE(f.mpjpe_mm, 0.8 * r.mpjpe_mm);
+  EXPECT_LE(f.root_depth_error_mm, 0.8 * r.root_depth_error_mm);
+  EXPECT_LE(g.foot_skating_mm_per_frame, 25.0);
+  EXPECT_LE(g.toe_penetration_frame_fraction, 0.01);
+  EXPECT_EQ(g.airborne_contact_flags, 0);
+}
+
+std::vector<GroundingCase> GroundingCases() {
+  std::vector<GroundingCase> cases;
+  for (const char* clip : {"bandai_namco/dataset-1_walk_normal_001.bvh", "cmu/cc_002_01.bvh",
+                           "bandai_namco/dataset-2_wave-right-hand_normal_001.bvh",
+                           "more/mass_origin_unstated/backflip.bvh"}) {
+    for (const bool true_height : {false, true}) cases.push_back({clip, true_height});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(FewClips, Grounding, ::testing::ValuesIn(GroundingCases()),
+                         [](const ::testing::TestParamInfo<GroundingCase>& info) {
+                           return TestName(info.param.clip, info.index) +
+                                  (info.param.true_height ? "_true_height" : "");
                          });
 
 }  // namespace

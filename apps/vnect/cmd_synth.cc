@@ -65,6 +65,15 @@ int RunSynth(int argc, char** argv) {
     noise_help += "\n  " + std::string(setting.name) + ": " + std::string(setting.description);
   }
   app.add_option("--noise", noise_name, noise_help)->capture_default_str();
+  app.add_flag_callback(
+      "--list-noise",
+      [] {
+        for (const NamedSynthNoise& setting : SynthNoiseSettings()) {
+          std::printf("%s\n", std::string(setting.name).c_str());
+        }
+        throw CLI::Success();  // CLI11's way to stop after an informational flag (as --help).
+      },
+      "print the names of the noise settings, one per line, and exit");
   app.add_option("--sigma-2d-px", sigma_2d_px, "2D noise σ per axis, px");
   app.add_option("--sigma-3d-xy-mm", sigma_xy_mm, "3D noise σ in x and y, mm");
   app.add_option("--sigma-3d-z-mm", sigma_z_mm, "3D noise σ in depth, mm");
