@@ -45,38 +45,44 @@ export VNECT DATA WORK RESULTS HEIGHTS
 
 # One clip under one setting: writes $RESULTS/<n>.<setting>.json with the clip's facts and the
 # eval of raw, fit (no height) and, unless HEIGHTS=none, fit at the true stature.
+# A result already in $RESULTS (KEEP from an interrupted run) is kept.
 run_one() {
   local index=$1 clip=$2 noise=$3
-  local dir="$WORK/$index.$noise"
+  local result="$RESULTS/$index.$noise.json" dir="$WORK/$index.$noise"
+  [ -s "$result" ] && return 0
   mkdir -p "$dir"
   "$VNECT" synth --bvh "$clip" --noise "$noise" --out "$dir/obs.jsonl" --truth "$dir/truth.jsonl" \
     --info "$dir/info.json" 2>/dev/null
   "$VNECT" fit --observations "$dir/obs.jsonl" --out "$dir/raw.jsonl" --raw 2>/dev/null
-  "$VNECT" eval --pred "$dir/raw.jsonl" --truth "$dir/truth.jsonl" --json > "$dir/raw.json"
   "$VNECT" fit --observations "$dir/obs.jsonl" --out "$dir/fit.jsonl" 2>/dev/null
-  "$VNECT" eval --pred "$dir/fit.jsonl" --truth "$dir/truth.jsonl" --json > "$dir/fit.json"
-  echo null > "$dir/fit_height.json"
+  local preds=("$dir/raw.jsonl" "$dir/fit.jsonl")
   if [ "$HEIGHTS" != none ]; then
     local stature
     stature=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["stature_mm"])' "$dir/info.json")
     "$VNECT" fit --observations "$dir/obs.jsonl" --out "$dir/fit_height.jsonl" \
       --person-height-mm "$stature" 2>/dev/null
-    "$VNECT" eval --pred "$dir/fit_height.jsonl" --truth "$dir/truth.jsonl" --json > "$dir/fit_height.json"
+    preds+=("$dir/fit_height.jsonl")
   fi
-  python3 - "$clip" "$noise" "$dir" > "$RESULTS/$index.$noise.json" <<'PY'
+  # One eval for all (the binary's start-up, ~0.45 s of CPU here, is most of an eval's time).
+  "$VNECT" eval --truth "$dir/truth.jsonl" --json --pred "${preds[@]}" > "$dir/evals.jsonl"
+  python3 - "$clip" "$noise" "$dir" > "$result.part" <<'PY'
 import json, sys
 clip, noise, d = sys.argv[1:4]
-load = lambda name: json.load(open(f"{d}/{name}.json"))
-print(json.dumps({"clip": clip, "noise": noise, "info": load("info"), "raw": load("raw"),
-                  "fit": load("fit"), "fit_height": load("fit_height")}))
+evals = [json.loads(line) for line in open(f"{d}/evals.jsonl")]
+print(json.dumps({"clip": clip, "noise": noise, "info": json.load(open(f"{d}/info.json")),
+                  "raw": evals[0], "fit": evals[1], "fit_height": evals[2] if len(evals) > 2 else None}))
 PY
+  mv "$result.part" "$result"
   rm -rf "$dir"
 }
 export -f run_one
 
 start=$(date +%s)
+# Clips numbered in name order (the result files' names), run largest file first so that the
+# parallel jobs end together.
 find "$DATA/bvh" -name '*.bvh' | sort | { if [ -n "${CLIPS:-}" ]; then grep -E "$CLIPS"; else cat; fi; } |
-  awk -v noise="$NOISE" '{ n = split(noise, s, " "); for (i = 1; i <= n; ++i) print NR, $0, s[i] }' |
+  awk '{ print NR, $0 }' | while read -r index clip; do echo "$(stat -c %s "$clip") $index $clip"; done |
+  sort -k1,1nr | awk -v noise="$NOISE" '{ n = split(noise, s, " "); for (i = 1; i <= n; ++i) print $2, $3, s[i] }' |
   nice xargs -P "$JOBS" -L 1 bash -c 'run_one "$0" "$1" "$2"'
 elapsed=$(( $(date +%s) - start ))
 

@@ -23,6 +23,20 @@ TOE_FRAMES_MAX = 0.01       # fraction of frames with a toe > 30 mm below the fl
 SIZE_ERROR_MAX = 0.02       # |size ratio − 1| with the true height
 
 
+# Short codes of the thresholds for the per-clip table's "fails" column.
+CODES = {
+    "MPJPE ≤ 0.8× raw": "M",
+    "root depth ≤ 0.8× raw": "D",
+    "accel. ≤ raw / 3": "A",
+    "PCK ≥ raw": "P",
+    "bone std ≤ 0.1 mm": "B",
+    "FS ≤ 25": "FS",
+    "toes in floor ≤ 1 %": "T",
+    "no contact in the air": "C",
+    "size within 2 %": "S",
+}
+
+
 def checks(raw, fit, with_height):
     """Per-pair threshold results: name -> True / False / None (cannot be measured)."""
     c = {
@@ -160,22 +174,21 @@ def per_clip_rows(rows, settings, data):
             cells.append([w("mpjpe", max, ".2f"), w("depth", max, ".2f"), w("accel", min, ".1f"),
                           w("fs", max, ".0f"), f"{size[0]:.3f} ({size[1]})"])
         info = rs[0]["info"]
-        failed = set()
-        for r in rs:
-            for variant in ("fit", "fit_height"):
-                if r[variant]:
-                    for name, ok in checks(r["raw"], r[variant], variant == "fit_height").items():
-                        if ok is False:
-                            failed.add(name)
+        fails = []
+        for variant in ("fit", "fit_height"):
+            failed = [code for name, code in CODES.items()
+                      if any(r[variant] and checks(r["raw"], r[variant], variant == "fit_height").get(name) is False
+                             for r in rs)]
+            fails.append(" ".join(failed) if failed else "none")
         out.append(f'| {clip_name(rs[0], data)} | {info["frames"]} | {info["stature_mm"]:.0f} | {info["floor"]["world_y_mm"]:.0f} | '
                    + " | ".join(" / ".join(pair) for pair in zip(cells[0], cells[1]))
-                   + f' | {len(rs)} | {", ".join(sorted(failed)) if failed else "all hold"} |')
+                   + f' | {" / ".join(fails)} |')
     return out
 
 
 PER_CLIP_HEADER = [
-    "| clip | frames | stature (mm) | floor y (mm) | worst MPJPE fit/raw | worst root depth fit/raw | worst accel. raw/fit | worst FS (mm/frame) | worst size | settings | fails |",
-    "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |",
+    "| clip | frames | stature (mm) | floor y (mm) | worst MPJPE fit/raw | worst root depth fit/raw | worst accel. raw/fit | worst FS (mm/frame) | worst size | fails (any setting) |",
+    "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |",
 ]
 
 
@@ -213,7 +226,9 @@ def grounding_tables(rows, data, elapsed_s, jobs):
             continue
         out += [f"**{title}**, per noise setting, mean / worst over clips:", ""] + SUMMARY_HEADER + lines + [""]
         out += [counts_line(rows, variant), ""]
-    out += ["**Per clip**, the worst over the noise settings (which one in brackets), without / with the true height:", ""]
+    out += ["**Per clip**, the worst over the noise settings (which one in brackets), without / with the true height. "
+            "Fails: the thresholds missed under some setting — M MPJPE, D root depth, A acceleration, P PCK, "
+            "B bone std, FS foot skating, T toes in the floor, C contacts in the air, S size.", ""]
     out += PER_CLIP_HEADER + per_clip_rows(rows, settings, data)
     return "\n".join(out) + "\n"
 

@@ -1,9 +1,10 @@
-// `vnect eval --pred poses.jsonl --truth truth.jsonl [--json]`: pose accuracy and smoothness
+// `vnect eval --pred poses.jsonl [--pred more.jsonl ...] --truth truth.jsonl [--json]`: pose accuracy and smoothness
 // metrics (docs/data_formats.md, "vnect eval").
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "command_registry.h"
 #include "vnect/eval/metrics.h"
@@ -69,59 +70,32 @@ nlohmann::json ToJson(const SequenceMetrics& m, const EvalOptions& options) {
   return out;
 }
 
-int RunEval(int argc, char** argv) {
-  CLI::App app(
-      "Compare predicted poses with the truth on the MPI-INF-3DHP 14-joint set: MPJPE (global, "
-      "root-relative, Procrustes-aligned), 3D PCK and AUC, acceleration error, bone-length "
-      "stability, root depth error, size; against the truth's floor: foot skating, toe "
-      "penetration, planted-foot height, contacts held in the air, floor error, world feet.");
-  std::string pred_path, truth_path;
-  bool as_json = false;
-  EvalOptions options;
-  app.add_option("--pred", pred_path, "predicted poses (pose lines, e.g. from vnect fit)")
-      ->required();
-  app.add_option("--truth", truth_path, "true poses (pose lines, e.g. from vnect synth)")
-      ->required();
-  app.add_option("--pck-mm", options.pck_threshold_mm, "PCK threshold, mm")->capture_default_str();
-  app.add_flag("--json", as_json, "print one JSON object instead of a table");
-  CLI11_PARSE(app, argc, argv);
-
-  StatusOr<std::vector<SkeletonPose>> pred = ReadPoses(pred_path);
-  if (!pred.ok()) return Fail(pred.status());
-  StatusOr<std::vector<SkeletonPose>> truth = ReadPoses(truth_path);
-  if (!truth.ok()) return Fail(truth.status());
-  StatusOr<SequenceMetrics> m = EvaluateSequence(*pred, *truth, options);
-  if (!m.ok()) return Fail(m.status().WithContext(pred_path + " vs " + truth_path));
-
-  if (as_json) {
-    std::printf("%s\n", ToJson(*m, options).dump().c_str());
-    return 0;
-  }
+void PrintTable(const SequenceMetrics& m, const EvalOptions& options) {
   std::printf("frames: %d truth, %d matched, %d missing in pred, %d extra in pred\n",
-              m->truth_frames, m->matched_frames, m->missing_frames, m->extra_pred_frames);
-  if (m->missing_frames > 0) {
+              m.truth_frames, m.matched_frames, m.missing_frames, m.extra_pred_frames);
+  if (m.missing_frames > 0) {
     std::printf("missing frames:");
-    for (size_t i = 0; i < m->missing_frame_numbers.size() && i < 20; ++i) {
-      std::printf(" %lld", static_cast<long long>(m->missing_frame_numbers[i]));
+    for (size_t i = 0; i < m.missing_frame_numbers.size() && i < 20; ++i) {
+      std::printf(" %lld", static_cast<long long>(m.missing_frame_numbers[i]));
     }
-    std::printf(m->missing_frames > 20 ? " ...\n" : "\n");
+    std::printf(m.missing_frames > 20 ? " ...\n" : "\n");
   }
-  std::printf("MPJPE (global, camera space)   %9.2f mm\n", m->mpjpe_mm);
-  std::printf("MPJPE (root-relative)          %9.2f mm\n", m->root_relative_mpjpe_mm);
-  std::printf("PA-MPJPE                       %9.2f mm\n", m->pa_mpjpe_mm);
-  std::printf("3D PCK@%.0f mm                  %9.2f %%\n", options.pck_threshold_mm, 100 * m->pck);
-  std::printf("AUC (0..150 mm)                %9.2f %%\n", 100 * m->auc);
+  std::printf("MPJPE (global, camera space)   %9.2f mm\n", m.mpjpe_mm);
+  std::printf("MPJPE (root-relative)          %9.2f mm\n", m.root_relative_mpjpe_mm);
+  std::printf("PA-MPJPE                       %9.2f mm\n", m.pa_mpjpe_mm);
+  std::printf("3D PCK@%.0f mm                  %9.2f %%\n", options.pck_threshold_mm, 100 * m.pck);
+  std::printf("AUC (0..150 mm)                %9.2f %%\n", 100 * m.auc);
   std::printf("acceleration error             %9.3f mm/frame^2 (%d frames)\n",
-              m->accel_error_mm_per_frame2, m->accel_frames);
-  std::printf("bone length std (mean / max)   %9.3f / %.3f mm\n", m->bone_length_std_mean_mm,
-              m->bone_length_std_max_mm);
-  std::printf("root depth error               %9.2f mm\n", m->root_depth_error_mm);
-  std::printf("size (stature) pred / truth    %9.4f\n", m->size_ratio);
-  if (!m->grounding.has_value()) {
+              m.accel_error_mm_per_frame2, m.accel_frames);
+  std::printf("bone length std (mean / max)   %9.3f / %.3f mm\n", m.bone_length_std_mean_mm,
+              m.bone_length_std_max_mm);
+  std::printf("root depth error               %9.2f mm\n", m.root_depth_error_mm);
+  std::printf("size (stature) pred / truth    %9.4f\n", m.size_ratio);
+  if (!m.grounding.has_value()) {
     std::printf("grounding: the truth has no floor\n");
-    return 0;
+    return;
   }
-  const GroundingMetrics& g = *m->grounding;
+  const GroundingMetrics& g = *m.grounding;
   std::printf("foot skating pred / truth      %9.2f / %.2f mm/frame (%d contact samples)\n",
               g.foot_skating_mm_per_frame, g.truth_foot_skating_mm_per_frame, g.contact_samples);
   std::printf("planted foot height error      %9.2f mm\n", g.planted_height_error_mm);
@@ -139,6 +113,47 @@ int RunEval(int argc, char** argv) {
   if (g.world_frames > 0) {
     std::printf("world feet on the floor        %9.2f %% of %d frames (truth %.2f %%)\n",
                 100 * g.world_on_floor_fraction, g.world_frames, 100 * g.truth_on_floor_fraction);
+  }
+}
+
+int RunEval(int argc, char** argv) {
+  CLI::App app(
+      "Compare predicted poses with the truth on the MPI-INF-3DHP 14-joint set: MPJPE (global, "
+      "root-relative, Procrustes-aligned), 3D PCK and AUC, acceleration error, bone-length "
+      "stability, root depth error, size; against the truth's floor: foot skating, toe "
+      "penetration, planted-foot height, contacts held in the air, floor error, world feet.");
+  std::vector<std::string> pred_paths;
+  std::string truth_path;
+  bool as_json = false;
+  EvalOptions options;
+  app.add_option("--pred", pred_paths,
+                 "predicted poses (pose lines, e.g. from vnect fit); several: each against the "
+                 "same truth, in order")
+      ->required();
+  app.add_option("--truth", truth_path, "true poses (pose lines, e.g. from vnect synth)")
+      ->required();
+  app.add_option("--pck-mm", options.pck_threshold_mm, "PCK threshold, mm")->capture_default_str();
+  app.add_flag("--json", as_json, "print one JSON object (a line per --pred) instead of a table");
+  CLI11_PARSE(app, argc, argv);
+
+  StatusOr<std::vector<SkeletonPose>> truth = ReadPoses(truth_path);
+  if (!truth.ok()) return Fail(truth.status());
+  // Everything is evaluated before anything is printed: a bad file gives no partial output.
+  std::vector<SequenceMetrics> metrics;
+  for (const std::string& pred_path : pred_paths) {
+    StatusOr<std::vector<SkeletonPose>> pred = ReadPoses(pred_path);
+    if (!pred.ok()) return Fail(pred.status());
+    StatusOr<SequenceMetrics> m = EvaluateSequence(*pred, *truth, options);
+    if (!m.ok()) return Fail(m.status().WithContext(pred_path + " vs " + truth_path));
+    metrics.push_back(*std::move(m));
+  }
+  for (size_t i = 0; i < metrics.size(); ++i) {
+    if (as_json) {
+      std::printf("%s\n", ToJson(metrics[i], options).dump().c_str());
+      continue;
+    }
+    if (metrics.size() > 1) std::printf("%s== %s\n", i > 0 ? "\n" : "", pred_paths[i].c_str());
+    PrintTable(metrics[i], options);
   }
   return 0;
 }

@@ -83,6 +83,48 @@ TEST(SynthEvalCommand, SameSeedGivesIdenticalFiles) {
   EXPECT_EQ(Slurp(dir / "a.obs"), Slurp(dir / "b.obs"));
 }
 
+// A named setting, the clip's facts, the true floor in every truth line, and one eval of several
+// predictions (a JSON line each, with every grounding key; null where pred has no contacts).
+TEST(SynthEvalCommand, NamedNoiseInfoFloorAndSeveralPreds) {
+  const fs::path dir = TempDir("named");
+  const std::string obs = (dir / "obs.jsonl").string(), truth = (dir / "truth.jsonl").string();
+  const CommandResult synth = Vnect("synth --bvh " + kClip + " --noise outliers --out " + obs +
+                                    " --truth " + truth + " --info " + (dir / "info.json").string());
+  ASSERT_EQ(synth.exit_code, 0) << synth.output;
+  const nlohmann::json info = nlohmann::json::parse(Slurp(dir / "info.json"));
+  EXPECT_EQ(info["frames"], 24);
+  EXPECT_GT(info["stature_mm"].get<double>(), 1400.0);
+  EXPECT_LT(info["stature_mm"].get<double>(), 2000.0);
+  const nlohmann::json first_truth = nlohmann::json::parse(Slurp(truth).substr(0, Slurp(truth).find('\n')));
+  EXPECT_EQ(first_truth["ground"]["state"], "given");
+  EXPECT_EQ(first_truth["ground"]["normal"], info["floor"]["normal"]);
+
+  // Default noise by name is the default noise.
+  const std::string named_default = (dir / "named_default.jsonl").string();
+  const std::string plain_default = (dir / "plain_default.jsonl").string();
+  ASSERT_EQ(Vnect("synth --bvh " + kClip + " --noise default --out " + named_default +
+                  " --truth " + (dir / "t1").string()).exit_code, 0);
+  ASSERT_EQ(Vnect("synth --bvh " + kClip + " --out " + plain_default + " --truth " +
+                  (dir / "t2").string()).exit_code, 0);
+  EXPECT_EQ(Slurp(named_default), Slurp(plain_default));
+  EXPECT_NE(Slurp(named_default), Slurp(obs));
+
+  const CommandResult eval =
+      Vnect("eval --truth " + truth + " --json --pred " + truth + " " + (dir / "t2").string());
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  const size_t newline = eval.output.find('\n');
+  const nlohmann::json same = nlohmann::json::parse(eval.output.substr(0, newline));
+  const nlohmann::json other = nlohmann::json::parse(eval.output.substr(newline + 1));
+  EXPECT_NEAR(same["mpjpe_mm"].get<double>(), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(same["foot_skating_mm_per_frame"].get<double>(),
+                   same["truth_foot_skating_mm_per_frame"].get<double>());
+  EXPECT_TRUE(same["contact_flags"].is_null());
+  EXPECT_TRUE(same["world_on_floor_fraction"].is_null());
+  EXPECT_NEAR(same["size_ratio"].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(other["matched_frames"], 24);  // The same clip's truth: the same poses.
+  EXPECT_NEAR(other["mpjpe_mm"].get<double>(), 0.0, 1e-9);
+}
+
 TEST(SynthEvalCommand, MissingPredFramesAreReportedNotFatal) {
   const fs::path dir = TempDir("missing");
   const std::string truth = (dir / "truth.jsonl").string();
@@ -117,6 +159,8 @@ TEST(SynthEvalCommand, BadInputsFailWithoutOutput) {
        "broken.bvh:4: expected a finite number, got 'zero'"},
       {"synth --bvh " + kClip + " --image-size 640" + outputs, "--image-size"},
       {"synth --bvh " + kClip + " --missing-rate 2" + outputs, "rates must be in [0, 1]"},
+      {"synth --bvh " + kClip + " --noise loud" + outputs, "no noise setting 'loud' (there are: default"},
+      {"synth --bvh " + kClip + " --scale 3" + outputs, "P^L scale must be in [0.5, 2]"},
   };
   for (const auto& [args, words] : cases) {
     const CommandResult r = Vnect(args);
