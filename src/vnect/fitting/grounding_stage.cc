@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vnect/geometry/floor_frame.h"
 
@@ -24,9 +25,11 @@ Status GroundingOptions::Validate() const {
   if (!(release_distance_mm > 0.0)) {
     return InvalidArgumentError("grounding release_distance_mm must be > 0");
   }
+  if (!(release_decay_s > 0.0)) return InvalidArgumentError("grounding release_decay_s must be > 0");
   if (!(root_correction_decay_s > 0.0)) {
     return InvalidArgumentError("grounding root_correction_decay_s must be > 0");
   }
+  if (!(max_floor_push_mm > 0.0)) return InvalidArgumentError("grounding max_floor_push_mm must be > 0");
   if (!(ankle_floor_fraction >= 0.0 && ankle_floor_fraction <= 1.0)) {
     return InvalidArgumentError("grounding ankle_floor_fraction must be in [0, 1]");
   }
@@ -95,7 +98,7 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   out.rotations = rotations;
   out.root_mm = root_mm;
   out.joints_3d_global_mm = ForwardKinematics(skeleton_, rotations, root_mm);
-  const Joints3D& filtered = out.joints_3d_global_mm;
+  const Joints3D filtered = out.joints_3d_global_mm;  // A copy: the solve replaces out's.
   if (!world_origin_in_cam_.has_value()) world_origin_in_cam_ = root_mm;
   const double dt_s = has_previous_ ? (timestamp_us - previous_us_) * 1e-6 : 0.0;
   has_previous_ = true;
@@ -103,7 +106,7 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
 
   const std::array<double, kNumFootPoints>& speeds = detector_.UpdateSpeeds(filtered, timestamp_us);
   if (!options_.given_floor.has_value()) {
-    estimator_.Add(filtered, speeds, standing_height_mm_, timestamp_us);
+    estimator_.Add(filtered, speeds, timestamp_us);
   }
   out.ground = Ground();
   if (out.ground.state == GroundState::kEstimating) {
@@ -112,24 +115,54 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   }
   const GroundPlane& floor = *out.ground.plane;
   out.contacts = detector_.Classify(filtered, floor);
+  if (options_.lock_feet) HoldFeet(filtered, floor, dt_s, &out);
+  const Eigen::Isometry3d floor_from_camera = FloorFromCamera(floor, *world_origin_in_cam_);
+  Joints3D world;
+  for (int j = 0; j < kNumJoints; ++j) world[j] = floor_from_camera * out.joints_3d_global_mm[j];
+  out.joints_3d_world_mm = world;
+  return out;
+}
 
+void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor, double dt_s,
+                              GroundedPose* out) {
   FootLockTarget target;
-  target.rotations = rotations;
-  target.root_mm = root_mm;
+  target.rotations = out->rotations;
+  target.root_mm = out->root_mm;
+  const Eigen::Vector3d root_mm = out->root_mm;
   target.floor = floor;
   target.min_height_mm = min_height_mm_;
-  bool any_lock = false;
+  for (int i = 0; i < kNumFootPoints; ++i) {
+    if (floor.HeightMm(filtered[kFootJoints[i]]) < min_height_mm_[i] - options_.max_floor_push_mm) {
+      target.min_height_mm[i] = -std::numeric_limits<double>::infinity();
+    }
+  }
+  bool any_held = false;  // The root correction is the feet's, not decaying.
   for (int i = 0; i < kNumFootPoints; ++i) {
     Lock& lock = locks_[i];
     const Eigen::Vector3d& point = filtered[kFootJoints[i]];
     if (lock.active && (point - lock.anchor).norm() > options_.release_distance_mm) {
       detector_.Release(i);
-      out.contacts[i] = false;
+      out->contacts[i] = false;
     }
-    if (!out.contacts[i]) {
-      lock = Lock();
+    if (!out->contacts[i]) {
+      if (lock.active) {
+        // Let go gradually: the target glides from where the point was held to the filtered foot.
+        lock = Lock();
+        lock.releasing = true;
+        lock.release_offset = last_published_[kFootJoints[i]] - point;
+        lock.release_s = dt_s;
+      } else if (lock.releasing) {
+        lock.release_s += dt_s;
+        lock.releasing = lock.release_s < 3.0 * options_.release_decay_s;
+      }
+      if (lock.releasing) {
+        target.anchors_mm[i] =
+            point + std::exp(-lock.release_s / options_.release_decay_s) * lock.release_offset;
+        target.lock_blend[i] = 1.0;
+      }
       continue;
     }
+    lock.releasing = false;
     // On the floor at the point's standing height, under where the filtered foot is.
     const Eigen::Vector3d on_floor =
         point - (floor.HeightMm(point) - standing_height_mm_[i]) * floor.normal;
@@ -146,21 +179,17 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
     target.anchors_mm[i] = lock.anchor;
     target.lock_blend[i] =
         options_.blend_in_s > 0.0 ? std::min(1.0, (lock.held_s + dt_s) / options_.blend_in_s) : 1.0;
-    any_lock = true;
+    any_held = true;
   }
   // The root correction the feet made carries over, fading while no foot holds it.
-  const double decay = any_lock ? 1.0 : std::exp(-dt_s / options_.root_correction_decay_s);
+  const double decay = any_held ? 1.0 : std::exp(-dt_s / options_.root_correction_decay_s);
   target.root_prior_mm = root_mm + decay * root_correction_mm_;
   const FootLockResult result = solver_->Solve(target);
-  out.rotations = result.rotations;
-  out.root_mm = result.root_mm;
-  out.joints_3d_global_mm = result.joints_3d_global_mm;
+  out->rotations = result.rotations;
+  out->root_mm = result.root_mm;
+  out->joints_3d_global_mm = result.joints_3d_global_mm;
   root_correction_mm_ = result.root_mm - root_mm;
-  const Eigen::Isometry3d floor_from_camera = FloorFromCamera(floor, *world_origin_in_cam_);
-  Joints3D world;
-  for (int j = 0; j < kNumJoints; ++j) world[j] = floor_from_camera * out.joints_3d_global_mm[j];
-  out.joints_3d_world_mm = world;
-  return out;
+  last_published_ = out->joints_3d_global_mm;
 }
 
 }  // namespace vnect::fitting

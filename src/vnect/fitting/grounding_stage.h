@@ -20,6 +20,10 @@ namespace vnect::fitting {
 struct GroundingOptions {
   // Off: the tracker publishes the filtered pose as it is, with no ground, contacts or world joints.
   bool enabled = true;
+  // Off: the floor, contacts and world joints are still estimated and output, but the pose is
+  // published as filtered, without the foot-lock solve (`vnect run`'s default for now: on the
+  // shared video the locks made the global motion jitterier than raw, docs/fitting.md).
+  bool lock_feet = true;
   // A known floor (the toe-joint plane, core/ground.h) instead of estimating one: from the camera's
   // height and pitch or the camera YAML. Unset: estimated from the feet.
   std::optional<GroundPlane> given_floor;
@@ -31,16 +35,24 @@ struct GroundingOptions {
   double blend_in_s = 0.1;
   // A new anchor is the mean of the planted point's first anchor_frames positions (each put on the
   // floor at its standing height), so that one noisy frame does not fix where a foot stays; >= 1.
-  int anchor_frames = 5;
+  int anchor_frames = 30;
   // A lock whose anchor is farther than this from the unlocked (filtered) foot ends: the foot
   // was not planted, or the estimate moved on (DESIGN.md: ~0.2 m), mm; > 0.
   double release_distance_mm = 200.0;
   // When no foot is locked, the root's correction by the feet decays back to the filtered root
   // with this time constant, so that lifting the last foot (a jump, a step) does not pop, s; > 0.
   double root_correction_decay_s = 0.1;
+  // A released foot point is not let go at once: its lock target moves from where it was held to
+  // the filtered foot with this time constant (and ends after three of them), so the foot does
+  // not jump by the anchor's offset in one frame, s; > 0.
+  double release_decay_s = 0.03;
   // E_floor's wall for an ankle, as a fraction of its standing height above the toes (an ankle
   // comes down to the floor only with the foot rolled onto its side); toes: 0. [0, 1].
   double ankle_floor_fraction = 0.5;
+  // A foot point deeper below the floor than this (in the filtered pose) is not pushed up: the
+  // one floor plane does not hold there (a step, a box, stairs: a clip that climbs onto higher
+  // ground otherwise had its lower-level feet, and the whole body, lifted), mm; > 0.
+  double max_floor_push_mm = 150.0;
 
   Status Validate() const;
 };
@@ -79,6 +91,9 @@ class GroundingStage {
   GroundingStage(const Skeleton& skeleton, const GroundingOptions& options,
                  std::unique_ptr<FootLockSolver> solver);
   void UpdateStandingHeights();
+  // The foot-lock solve on the filtered pose `out` (its contacts classified): anchors, blends,
+  // releases, the root correction; replaces out's pose with the solve's.
+  void HoldFeet(const Joints3D& filtered, const GroundPlane& floor, double dt_s, GroundedPose* out);
   GroundEstimate Ground() const;
 
   GroundingOptions options_;
@@ -95,8 +110,14 @@ class GroundingStage {
     Eigen::Vector3d anchor_sum = Eigen::Vector3d::Zero();
     Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
     double held_s = 0.0;         // Time since the contact began.
+    // After a contact: the published point's offset from the filtered one at release, and the
+    // time since; releasing while release_s < 3 · release_decay_s.
+    bool releasing = false;
+    Eigen::Vector3d release_offset = Eigen::Vector3d::Zero();
+    double release_s = 0.0;
   };
   std::array<Lock, kNumFootPoints> locks_;
+  Joints3D last_published_{};
   Eigen::Vector3d root_correction_mm_ = Eigen::Vector3d::Zero();
   bool has_previous_ = false;
   int64_t previous_us_ = 0;

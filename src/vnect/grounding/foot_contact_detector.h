@@ -15,9 +15,9 @@ struct FootContactOptions {
   // The speed of each foot point: the distance between the means of its last speed_window
   // positions and of the speed_window before them, over the time between the two means. A fitted
   // planted foot jitters by 20-30 mm a frame on noisy input (as much as a third of a swinging
-  // foot's motion), so frame-to-frame speeds cannot tell them apart; means of 3 cut that noise
-  // at a lag of about 1.5 frames. >= 1.
-  int speed_window = 3;
+  // foot's motion), so frame-to-frame speeds cannot tell them apart; means of 2 halve that noise
+  // at a lag of about a frame (3 lagged more: more of the fitted landing was missed). >= 1.
+  int speed_window = 2;
   // A contact starts when a foot point is at most its on-height above the floor (the toe-joint
   // plane) and slower than on_speed_mm_per_s for on_frames frames in a row; it ends as soon as
   // the point is higher than its off-height or faster than off_speed_mm_per_s (hysteresis: noise
@@ -31,9 +31,9 @@ struct FootContactOptions {
   double toe_off_height_mm = 70.0;
   double ankle_on_height_mm = 65.0;
   double ankle_off_height_mm = 80.0;
-  double on_speed_mm_per_s = 900.0;
-  double off_speed_mm_per_s = 1200.0;
-  int on_frames = 2;  // >= 1.
+  double on_speed_mm_per_s = 1200.0;
+  double off_speed_mm_per_s = 1500.0;
+  int on_frames = 1;  // >= 1.
 
   Status Validate() const;
 };

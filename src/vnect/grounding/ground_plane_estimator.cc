@@ -60,7 +60,6 @@ Eigen::Vector3d GroundPlaneEstimator::UpPrior() const {
 
 void GroundPlaneEstimator::Add(const Joints3D& pose_in_cam,
                                const std::array<double, kNumFootPoints>& speed_mm_per_s,
-                               const std::array<double, kNumFootPoints>& standing_height_mm,
                                int64_t timestamp_us) {
   last_timestamp_us_ = timestamp_us;
   if (LegStraight(pose_in_cam, kRightHip, kRightKnee, kRightAnkle) &&
@@ -71,22 +70,15 @@ void GroundPlaneEstimator::Add(const Joints3D& pose_in_cam,
   }
 
   const Eigen::Vector3d up = estimate_.plane.has_value() ? estimate_.plane->normal : UpPrior();
-  std::array<Eigen::Vector3d, kNumFootPoints> soles;
+  constexpr std::array<int, 2> kToes = {1, 3};  // In kFootJoints.
   double lowest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < kNumFootPoints; ++i) {
-    soles[i] = pose_in_cam[kFootJoints[i]] - standing_height_mm[i] * up;
-    if (speed_mm_per_s[i] < options_.still_speed_mm_per_s) lowest = std::min(lowest, up.dot(soles[i]));
-  }
-  // Only the lowest still points of the frame: a still foot held in the air is no floor.
-  double lowest_any = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& s : soles) lowest_any = std::min(lowest_any, up.dot(s));
-  for (int i = 0; i < kNumFootPoints; ++i) {
+  for (int i : kToes) lowest = std::min(lowest, up.dot(pose_in_cam[kFootJoints[i]]));
+  for (int i : kToes) {
+    const Eigen::Vector3d& toe = pose_in_cam[kFootJoints[i]];
+    // Only a still toe near the lower one: a still foot held in the air is no floor.
     if (!(speed_mm_per_s[i] < options_.still_speed_mm_per_s)) continue;
-    const double height = up.dot(soles[i]);
-    if (height > lowest + options_.lowest_margin_mm || height > lowest_any + options_.lowest_margin_mm) {
-      continue;
-    }
-    samples_.push_back(soles[i]);
+    if (up.dot(toe) > lowest + options_.lowest_margin_mm) continue;
+    samples_.push_back(toe);
     ++total_samples_;
     if (!has_first_sample_) {
       has_first_sample_ = true;

@@ -17,15 +17,14 @@ struct GroundPlaneEstimatorOptions {
   // candidate, mm/s; > 0. Fitted planted feet jitter at a median 0.55 m/s on noisy input,
   // swinging ones move at 1-4 m/s; the lowest_margin_mm test below drops most swinging feet.
   double still_speed_mm_per_s = 700.0;
-  // Candidates must lie within this of the lowest still foot point of the frame along the current
-  // up direction, so that a foot held still in the air (a held kick, sitting cross-legged) is not
+  // Candidates must lie within this of the lower toe of the frame along the current up direction, so that a foot held still in the air (a held kick, sitting cross-legged) is not
   // taken for the floor, mm; > 0.
   double lowest_margin_mm = 80.0;
   // A sample this far from the plane is an outlier for the fit, mm; > 0.
   double inlier_distance_mm = 40.0;
   // The floor becomes "estimated" once this many candidate samples were seen over at least
   // min_duration_s; before that a provisional plane is given once min_provisional_samples exist.
-  int min_samples = 120;
+  int min_samples = 90;
   double min_duration_s = 1.5;
   int min_provisional_samples = 20;
   // Weight of the up prior (the body's standing direction) against the candidates' scatter, mm²:
@@ -44,18 +43,19 @@ struct GroundPlaneEstimatorOptions {
 // are still and lowest in their frame are floor candidates; a robust plane fit (iteratively
 // re-weighted, inliers within inlier_distance_mm) through them, regularised towards the body's
 // standing up direction (the mean neck-over-ankles direction of frames with straight legs), gives
-// the floor. The plane is the toe-joint plane (core/ground.h): ankles enter lowered by their
-// standing height above the toes. Refined as evidence accumulates; all past samples count, so the
-// estimate settles instead of wandering. Thread-compatible.
+// the floor. The plane is the toe-joint plane (core/ground.h), so only toe joints are samples:
+// ankles lowered by an estimated standing height biased the plane by half that estimate's error
+// (34 mm too high on a dance clip, where it then held airborne feet). Refined as evidence
+// accumulates; all past samples count, so the estimate settles instead of wandering.
+// Thread-compatible.
 class GroundPlaneEstimator {
  public:
   explicit GroundPlaneEstimator(const GroundPlaneEstimatorOptions& options);  // CHECKs Validate().
 
-  // One frame: the fitted pose (camera space, mm), the smoothed speed of each foot point
-  // (kFootJoints order, mm/s), and each foot point's height above the toe-joint plane when the
-  // person stands (0 for toes), mm.
+  // One frame: the fitted pose (camera space, mm) and the windowed speed of each foot point
+  // (kFootJoints order, mm/s; only the toes' are used).
   void Add(const Joints3D& pose_in_cam, const std::array<double, kNumFootPoints>& speed_mm_per_s,
-           const std::array<double, kNumFootPoints>& standing_height_mm, int64_t timestamp_us);
+           int64_t timestamp_us);
 
   // The floor so far: kEstimating (with a provisional plane once there are enough samples) or
   // kEstimated.

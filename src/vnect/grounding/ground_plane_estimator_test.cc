@@ -12,7 +12,6 @@ namespace vnect {
 namespace {
 
 constexpr int64_t kFrameUs = 33'333;
-constexpr std::array<double, kNumFootPoints> kStandingHeights = {70.0, 0.0, 70.0, 0.0};
 
 // A standing body over floor point `foot` (camera space) with straight legs along `up`.
 Joints3D StandingPose(const Eigen::Vector3d& right_toe, const Eigen::Vector3d& left_toe,
@@ -67,7 +66,7 @@ TEST(GroundPlaneEstimator, WalkingFeetGiveThePitchedFloor) {
     const Eigen::Vector3d left_toe = floor.At(-800 + 200 * step, 3300 - 100 * step);
     Joints3D pose = StandingPose(right_toe, left_toe, floor.up);
     for (auto& p : pose) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    estimator.Add(pose, still, kStandingHeights, frame * kFrameUs);
+    estimator.Add(pose, still, frame * kFrameUs);
   }
   const GroundEstimate& estimate = estimator.estimate();
   ASSERT_EQ(estimate.state, GroundState::kEstimated);
@@ -85,7 +84,7 @@ TEST(GroundPlaneEstimator, FeetOnOneSpotKeepTheBodysUpAndIgnoreARaisedFoot) {
   for (int frame = 0; frame < 120; ++frame) {
     Joints3D pose = StandingPose(floor.At(-150, 4000), floor.At(150, 4000), floor.up);
     for (auto& p : pose) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    estimator.Add(pose, still, kStandingHeights, frame * kFrameUs);
+    estimator.Add(pose, still, frame * kFrameUs);
   }
   // Then the left foot is held still 300 mm up (one-legged stance): it must not lift the floor.
   for (int frame = 120; frame < 200; ++frame) {
@@ -93,7 +92,7 @@ TEST(GroundPlaneEstimator, FeetOnOneSpotKeepTheBodysUpAndIgnoreARaisedFoot) {
     pose[kLeftToe] += 300.0 * floor.up;
     pose[kLeftAnkle] += 300.0 * floor.up;
     for (auto& p : pose) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    estimator.Add(pose, still, kStandingHeights, frame * kFrameUs);
+    estimator.Add(pose, still, frame * kFrameUs);
   }
   const GroundEstimate& estimate = estimator.estimate();
   ASSERT_EQ(estimate.state, GroundState::kEstimated);
@@ -107,7 +106,7 @@ TEST(GroundPlaneEstimator, MovingFeetAreNoEvidence) {
   const std::array<double, kNumFootPoints> moving = {900, 900, 900, 900};
   for (int frame = 0; frame < 200; ++frame) {
     estimator.Add(StandingPose(floor.At(0, 4000), floor.At(300, 4000), floor.up), moving,
-                  kStandingHeights, frame * kFrameUs);
+                  frame * kFrameUs);
   }
   EXPECT_EQ(estimator.estimate().state, GroundState::kEstimating);
   EXPECT_FALSE(estimator.estimate().plane.has_value());

@@ -10,6 +10,10 @@ StatusOr<Smoothing> ParseSmoothing(const std::string& name) {
 
 SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   SkeletonTrackerOptions options;
+  // The floor, contacts and world joints are estimated, but feet are not locked yet: on the
+  // shared video the lock solve made the global motion jitterier than the raw network output
+  // (docs/fitting.md, "Grounding").
+  options.grounding.lock_feet = false;
   if (smoothing == Smoothing::kResponsive) return options;
   // Every filter is set here, also where the value equals today's tracker default: they were
   // tuned together on network output, and a re-tuning of the defaults on `vnect synth` data
