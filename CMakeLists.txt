@@ -27,7 +27,8 @@ if(VNECT_BUILD_TESTS)
 endif()
 
 # One CMake target per folder; the order is the layering (a folder may only use those before it).
-foreach(module core geometry skeleton filter infer tracking regressor fitting io stream eval video pipeline)
+foreach(module core geometry skeleton filter infer tracking regressor fitting io stream eval video
+               output pipeline)
   if(EXISTS "${CMAKE_SOURCE_DIR}/src/vnect/${module}/CMakeLists.txt")
     add_subdirectory(src/vnect/${module})
   endif()

@@ -28,7 +28,7 @@ void BM_RunSharedVideo(benchmark::State& state, const std::string& model, bool o
     options.regressor.model_dir = VNECT_MODEL_DIR;
     options.regressor.num_threads = static_cast<int>(state.range(0));
     options.outputs.json_path = (dir / "poses.jsonl").string();
-    options.bvh_path = (dir / "motion.bvh").string();
+    options.outputs.bvh_path = (dir / "motion.bvh").string();
     if (overlay) options.outputs.overlay_path = (dir / "overlay.mp4").string();
     auto job = RunJob::Create(options);
     CHECK(job.ok()) << job.status().ToString();

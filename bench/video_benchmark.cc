@@ -52,8 +52,8 @@ SkeletonPose DemoPose() {
 void BM_DrawOverlay(benchmark::State& state) {
   cv::Mat frame(540, 960, CV_8UC3, cv::Scalar(240, 240, 240));
   const SkeletonPose pose = DemoPose();
-  const cv::Matx33d k(530, 0, 480, 0, 530, 270, 0, 0, 1);
-  for (auto _ : state) benchmark::DoNotOptimize(DrawOverlay(frame, pose, k, {}));
+  const PinholeCamera camera(530, 530, 480, 270, 960, 540);
+  for (auto _ : state) benchmark::DoNotOptimize(DrawOverlay(frame, pose, &camera, {}));
 }
 BENCHMARK(BM_DrawOverlay)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
@@ -64,7 +64,7 @@ void BM_EncodeOverlayFrame(benchmark::State& state) {
   CHECK(writer.ok()) << writer.status().ToString();
   auto source = OpenFrameSource(kVideo, {});
   CHECK(source.ok());
-  const cv::Mat picture = DrawOverlay((**(*source)->Next()).bgr, DemoPose(), std::nullopt, {});
+  const cv::Mat picture = DrawOverlay((**(*source)->Next()).bgr, DemoPose(), nullptr, {});
   for (auto _ : state) CHECK((*writer)->Write(picture).ok());
   CHECK((*writer)->Finish().ok());
   std::filesystem::remove(path);

@@ -138,7 +138,7 @@ Status RunLocationMap(const std::string& image_path, const std::string& spec,
       pose.joints_3d_mm = estimate.joints_3d_mm;
     }
     VNECT_RETURN_IF_ERROR(
-        WriteDrawing(DrawOverlay(image, pose, std::nullopt, OverlayOptions{}), draw_path));
+        WriteDrawing(DrawOverlay(image, pose, nullptr, OverlayOptions{}), draw_path));
   }
   std::printf("%s: %s (%s), %dx%d\n", image_path.c_str(),
               estimate.detected ? "person found" : "no person found", regressor->name().c_str(),

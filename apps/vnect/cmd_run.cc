@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -92,7 +93,7 @@ int RunRun(int argc, char** argv) {
                  "default proportions)")
       ->capture_default_str();
   app.add_option("--json", options.outputs.json_path, "write pose lines (JSON Lines) here");
-  app.add_option("--bvh", options.bvh_path, "write the skeleton's motion as BVH here");
+  app.add_option("--bvh", options.outputs.bvh_path, "write the skeleton's motion as BVH here");
   app.add_option("--overlay", options.outputs.overlay_path,
                  "write a video with the 2D skeleton and a 3D view here (.mp4, .avi, .mkv)");
   app.add_flag("--display", options.outputs.display, "show the overlay live in a window");
@@ -152,7 +153,7 @@ int RunRun(int argc, char** argv) {
     std::fprintf(stderr, "vnect run: %s\n", job.status().ToString().c_str());
     return 1;
   }
-  if (!options.HasOutput()) {
+  if (!options.outputs.HasOutput()) {
     std::fprintf(stderr,
                  "vnect run: note: no --json, --bvh, --overlay or --display: only the summary "
                  "is printed\n");
@@ -172,8 +173,16 @@ int RunRun(int argc, char** argv) {
   g_running_job.store(nullptr);
   progress.End();
   if (!status.ok()) {
-    std::fprintf(stderr, "vnect run: %s\n(after %lld frames; no output file was written)\n",
-                 status.ToString().c_str(), static_cast<long long>(summary.frames));
+    std::fprintf(stderr, "vnect run: %s\n", status.ToString().c_str());
+    const std::vector<std::string> written = (*job)->written_files();
+    if (written.empty()) {
+      std::fprintf(stderr, "(after %lld frames; no output file was written)\n",
+                   static_cast<long long>(summary.frames));
+    }
+    for (const std::string& path : written) {
+      std::fprintf(stderr, "wrote %s with the %lld frames before the error\n", path.c_str(),
+                   static_cast<long long>(summary.frames));
+    }
     return 1;
   }
   if (!quiet) {

@@ -6,7 +6,7 @@
 
 namespace vnect {
 
-// The 21-joint skeleton of VNect / MPI-INF-3DHP, in the network's output order (DESIGN.md).
+// The 21 joints of VNect / MPI-INF-3DHP, in the network's output order (docs/architecture.md).
 inline constexpr int kNumJoints = 21;
 
 enum Joint : int {

@@ -1,8 +1,8 @@
 vnect_module(geometry
-  SOURCES camera.cc rotation.cc
+  SOURCES camera.cc rotation.cc frame_transform.cc output_frames.cc
   PUBLIC_DEPS vnect_core Eigen3::Eigen
   PRIVATE_DEPS opencv_core opencv_calib3d)
 
 vnect_test(geometry_test
-  SOURCES camera_test.cc rotation_test.cc
+  SOURCES camera_test.cc rotation_test.cc frame_transform_test.cc output_frames_test.cc
   DEPS vnect_geometry opencv_core)

@@ -11,8 +11,8 @@
 namespace vnect {
 
 // A pinhole camera with optional lens distortion (paper §4.2: "we assume the pinhole projection
-// model"). Coordinates follow DESIGN.md: camera space is OpenCV's (x right, y down, z forward, mm);
-// image coordinates are the project's pixels, in which pixel (i, j) has its centre at
+// model"). Frames (docs/architecture.md): camera space is OpenCV's (x right, y down, z forward,
+// mm); image coordinates are the project's pixels, in which pixel (i, j) has its centre at
 // (i + 0.5, j + 0.5) (core/observation.h). OpenCV calibrations put pixel centres at integers, so
 // FromOpenCvYaml shifts the principal point by +0.5 px on reading.
 //

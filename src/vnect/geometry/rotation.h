@@ -22,7 +22,7 @@ Eigen::Vector3d LogSO3(const Eigen::Matrix3d& rotation);
 Eigen::Matrix3d RightJacobianSO3(const Eigen::Vector3d& omega);
 
 // BVH's `Zrotation Xrotation Yrotation` channel order: R = Rz(z) * Rx(x) * Ry(y) (channels compose in
-// listed order, DESIGN.md). Angles in degrees, as BVH stores them; returned as (z, x, y).
+// listed order, io/bvh_writer.h). Angles in degrees, as BVH stores them; returned as (z, x, y).
 Eigen::Matrix3d RotationFromEulerZxyDeg(const Eigen::Vector3d& zxy_deg);
 // The inverse: for any rotation, (z, x, y) in degrees with x in [-90, 90]; at gimbal lock (x = ±90)
 // y is set to 0 and z carries the rest.

@@ -37,7 +37,7 @@ TEST(ReadTfliteModel, ReadsLiteLandmarkModel) {
   ASSERT_EQ(model->graph.outputs.size(), 5u);
   EXPECT_EQ(model->graph.tensors[model->graph.outputs[0]].name, "Identity");
   EXPECT_EQ(model->graph.tensors[model->graph.outputs[3]].shape, (std::vector<int>{1, 64, 64, 39}));
-  // Every weight is fp16 behind a DEQUANTIZE (DESIGN.md), so those ops are all folded away.
+  // Every weight is fp16 behind a DEQUANTIZE (docs/inference.md), so those ops are all folded away.
   EXPECT_GT(model->op_counts["DEQUANTIZE"], 0);
   EXPECT_GT(model->op_counts["CONV_2D"], 0);
   EXPECT_GT(model->parameter_count, 1000000);
@@ -46,7 +46,7 @@ TEST(ReadTfliteModel, ReadsLiteLandmarkModel) {
 TEST(ReadTfliteModel, DensifiesTheDetectorsSparseWeights) {
   auto model = ReadTfliteModel(kModelDir + "/pose_detection.tflite");
   ASSERT_TRUE(model.ok()) << model.status().ToString();
-  EXPECT_EQ(model->op_counts["DENSIFY"], 38);  // DESIGN.md: 38 DENSIFY ops.
+  EXPECT_EQ(model->op_counts["DENSIFY"], 38);  // docs/inference.md: 38 DENSIFY ops.
 }
 
 TEST(ParseTfliteModel, RejectsTinyAndForeignBuffers) {

@@ -1,11 +1,14 @@
 #include "vnect/io/bvh_writer.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
+#include <vector>
 
+#include "vnect/geometry/output_frames.h"
 #include "vnect/geometry/rotation.h"
-#include "vnect/skeleton/kinematics.h"
 
 namespace vnect {
 
@@ -21,14 +24,15 @@ Status BvhWriterOptions::Validate() const {
 
 namespace {
 
-// Camera space (y down, z forward) to BVH's Y-up: a 180° turn about x, its own inverse.
-const Eigen::Matrix3d& YUpFromCamera() {
-  static const Eigen::Matrix3d turn = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  return turn;
-}
-
 // End Sites of leaves: this fraction of the leaf's own bone, continuing its direction.
 constexpr double kEndSiteFraction = 0.25;
+
+// The BVH rest pose from the skeleton's (camera-aligned) rest pose. Fixed, whatever frame the
+// root is written in.
+const FrameTransform& BvhRestFromSkeletonRest() {
+  static const FrameTransform bvh_rest_from_skeleton_rest = BvhFromCamera();
+  return bvh_rest_from_skeleton_rest;
+}
 
 std::string Number(double v) {
   char buffer[32];
@@ -41,10 +45,11 @@ std::string Vector(const Eigen::Vector3d& v) {
 }
 
 void WriteJoint(const Skeleton& skeleton, int joint, int depth, double scale, std::ostream& out) {
+  const FrameTransform& rest = BvhRestFromSkeletonRest();
   const std::string indent(2 * depth, ' ');
   const bool root = kJointParent[joint] < 0;
   out << indent << (root ? "ROOT " : "JOINT ") << kJointName[joint] << "\n" << indent << "{\n";
-  out << indent << "  OFFSET " << Vector(scale * (YUpFromCamera() * skeleton.rest_offset(joint)))
+  out << indent << "  OFFSET " << Vector(scale * rest.Direction(skeleton.rest_offset(joint)))
       << "\n";
   out << indent << "  CHANNELS "
       << (root ? "6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"
@@ -54,7 +59,7 @@ void WriteJoint(const Skeleton& skeleton, int joint, int depth, double scale, st
   if (children.count[joint] == 0) {
     out << indent << "  End Site\n" << indent << "  {\n";
     out << indent << "    OFFSET "
-        << Vector(scale * kEndSiteFraction * (YUpFromCamera() * skeleton.rest_offset(joint))) << "\n";
+        << Vector(scale * kEndSiteFraction * rest.Direction(skeleton.rest_offset(joint))) << "\n";
     out << indent << "  }\n";
   }
   for (int k = 0; k < children.count[joint]; ++k) {
@@ -70,41 +75,110 @@ void HierarchyOrder(int joint, std::vector<int>* order) {
   for (int k = 0; k < children.count[joint]; ++k) HierarchyOrder(children.child[joint][k], order);
 }
 
+const std::vector<int>& ChannelOrder() {
+  static const std::vector<int> order = [] {
+    std::vector<int> joints;
+    HierarchyOrder(kRootJoint, &joints);
+    return joints;
+  }();
+  return order;
+}
+
+// Everything before the frame lines.
+void WriteHeader(const Skeleton& skeleton, int64_t frames, const BvhWriterOptions& options,
+                 std::ostream& out) {
+  out << "HIERARCHY\n";
+  WriteJoint(skeleton, kRootJoint, 0, options.units_per_mm, out);
+  char frame_time[32];
+  std::snprintf(frame_time, sizeof(frame_time), "%.8f", options.frame_time_s);
+  out << "MOTION\nFrames: " << frames << "\nFrame Time: " << frame_time << "\n";
+}
+
+// Takes a tracked pose's root and rotations into the state an untracked frame repeats.
+Status HoldPose(const SkeletonPose& pose, Eigen::Vector3d* root_mm, JointRotations* rotations) {
+  if (pose.state == TrackingState::kUntracked) return OkStatus();
+  if (!pose.root_mm.allFinite()) {
+    return InvalidArgumentError("BVH: frame " + std::to_string(pose.frame) +
+                                " has a non-finite root");
+  }
+  *root_mm = pose.root_mm;
+  for (int j = 0; j < kNumJoints; ++j) {
+    (*rotations)[j] = pose.joint_rotations[j].normalized().toRotationMatrix();
+  }
+  return OkStatus();
+}
+
+// One frame line: the root in `bvh_from_camera`, then every joint's ZXY angles, degrees. The root's
+// rotation maps the rest pose's axes to camera axes, so it becomes bvh_from_camera · R · rest⁻¹;
+// the other joints' rotations are local to the rest pose and are only rewritten in its axes.
+std::string FrameLine(const Eigen::Vector3d& root_mm, const JointRotations& rotations,
+                      const FrameTransform& bvh_from_camera, double scale) {
+  const FrameTransform& rest = BvhRestFromSkeletonRest();
+  std::string line = Vector(scale * bvh_from_camera.Point(root_mm));
+  for (int j : ChannelOrder()) {
+    const Eigen::Matrix3d rotation =
+        j == kRootJoint ? Eigen::Matrix3d(bvh_from_camera.linear() * rotations[j] *
+                                          rest.linear().transpose())
+                        : rest.Rotation(rotations[j]);
+    line += ' ';
+    line += Vector(EulerZxyDegFromRotation(rotation));
+  }
+  return line;
+}
+
 }  // namespace
+
+StatusOr<std::unique_ptr<BvhFileWriter>> BvhFileWriter::Open(const std::string& path,
+                                                             const BvhWriterOptions& options) {
+  VNECT_RETURN_IF_ERROR(options.Validate());
+  VNECT_ASSIGN_OR_RETURN(AtomicOutputFile out, AtomicOutputFile::Open(path));
+  std::unique_ptr<BvhFileWriter> writer(new BvhFileWriter(std::move(out), options));
+  writer->frames_out_.open(writer->frames_path_, std::ios::binary | std::ios::trunc);
+  if (!writer->frames_out_.is_open()) {
+    return NotFoundError("cannot create '" + writer->frames_path_ + "': " + std::strerror(errno));
+  }
+  return writer;
+}
+
+BvhFileWriter::BvhFileWriter(AtomicOutputFile out, const BvhWriterOptions& options)
+    : out_(std::move(out)), options_(options), frames_path_(out_.path() + ".frames.tmp") {}
+
+BvhFileWriter::~BvhFileWriter() {
+  if (frames_out_.is_open()) frames_out_.close();
+  std::remove(frames_path_.c_str());
+}
+
+Status BvhFileWriter::WriteFrame(const SkeletonPose& pose, const FrameTransform& bvh_from_camera) {
+  VNECT_RETURN_IF_ERROR(HoldPose(pose, &root_mm_, &rotations_));
+  frames_out_ << FrameLine(root_mm_, rotations_, bvh_from_camera, options_.units_per_mm) << "\n";
+  if (!frames_out_) return DataLossError("BVH: writing '" + frames_path_ + "' failed (disk full?)");
+  ++frames_;
+  return OkStatus();
+}
+
+Status BvhFileWriter::Finish(const Skeleton& skeleton) {
+  frames_out_.close();
+  if (frames_out_.fail()) return DataLossError("BVH: writing '" + frames_path_ + "' failed");
+  std::ostream& out = out_.stream();
+  WriteHeader(skeleton, frames_, options_, out);
+  if (frames_ > 0) {
+    std::ifstream frames_in(frames_path_, std::ios::binary);
+    out << frames_in.rdbuf();
+    if (!frames_in || !out) return DataLossError("BVH: copying '" + frames_path_ + "' failed");
+  }
+  std::remove(frames_path_.c_str());
+  return out_.Commit();
+}
 
 Status WriteBvh(const Skeleton& skeleton, std::span<const SkeletonPose> poses,
                 const BvhWriterOptions& options, std::ostream& out) {
   VNECT_RETURN_IF_ERROR(options.Validate());
-  const double scale = options.units_per_mm;
-  out << "HIERARCHY\n";
-  WriteJoint(skeleton, kRootJoint, 0, scale, out);
-  char frame_time[32];
-  std::snprintf(frame_time, sizeof(frame_time), "%.8f", options.frame_time_s);
-  out << "MOTION\nFrames: " << poses.size() << "\nFrame Time: " << frame_time << "\n";
-
-  std::vector<int> order;
-  HierarchyOrder(kRootJoint, &order);
-  const Eigen::Matrix3d& turn = YUpFromCamera();
-  // The pose a frame without a person repeats.
+  WriteHeader(skeleton, static_cast<int64_t>(poses.size()), options, out);
   Eigen::Vector3d root_mm = Eigen::Vector3d::Zero();
   JointRotations rotations = IdentityRotations();
   for (const SkeletonPose& pose : poses) {
-    if (pose.state != TrackingState::kUntracked) {
-      root_mm = pose.root_mm;
-      for (int j = 0; j < kNumJoints; ++j) {
-        rotations[j] = pose.joint_rotations[j].normalized().toRotationMatrix();
-      }
-      if (!root_mm.allFinite()) {
-        return InvalidArgumentError("BVH: frame " + std::to_string(pose.frame) +
-                                    " has a non-finite root");
-      }
-    }
-    std::string line = Vector(scale * (turn * root_mm));
-    for (int j : order) {
-      const Eigen::Vector3d zxy = EulerZxyDegFromRotation(turn * rotations[j] * turn);
-      line += " " + Vector(zxy);
-    }
-    out << line << "\n";
+    VNECT_RETURN_IF_ERROR(HoldPose(pose, &root_mm, &rotations));
+    out << FrameLine(root_mm, rotations, BvhFromCamera(), options.units_per_mm) << "\n";
   }
   if (!out) return DataLossError("BVH: writing failed");
   return OkStatus();

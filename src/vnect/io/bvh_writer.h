@@ -1,10 +1,18 @@
 #pragma once
 
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <optional>
 #include <ostream>
 #include <span>
+#include <string>
 
 #include "vnect/core/pose.h"
 #include "vnect/core/status.h"
+#include "vnect/geometry/frame_transform.h"
+#include "vnect/io/atomic_output_file.h"
+#include "vnect/skeleton/kinematics.h"
 #include "vnect/skeleton/skeleton.h"
 
 namespace vnect {
@@ -19,15 +27,52 @@ struct BvhWriterOptions {
   Status Validate() const;
 };
 
-// Writes the fitted skeleton as BVH (DESIGN.md's rules, which Blender's and three.js's importers
-// need): one ROOT (the pelvis) with `Xposition Yposition Zposition Zrotation Xrotation Yrotation`;
-// every other joint of the 21 a JOINT with `Zrotation Xrotation Yrotation` (channels compose in
-// listed order, R = Rz·Rx·Ry); leaf joints end in a short End Site along their bone; `{` and `}`
-// on their own lines; names are the snake_case joint names; `Frame Time:` with 8 decimals; exactly
-// poses.size() frame lines. Axes: Y-up, the person facing +Z in the rest pose — camera space turned
-// 180° about x (x' = x, y' = −y, z' = −z), so positions and rotations are conjugated by that turn.
-// Frames whose pose is untracked repeat the last tracked pose (the rest pose at the camera origin
-// before the first). The rest pose (OFFSETs) is the skeleton's T-pose.
+// The BVH this project writes (the rules Blender's and three.js's importers need, docs/
+// data_formats.md): one ROOT (the pelvis) with `Xposition Yposition Zposition Zrotation Xrotation
+// Yrotation`; every other joint of the 21 a JOINT with `Zrotation Xrotation Yrotation` (channels
+// compose in listed order, R = Rz·Rx·Ry); leaf joints end in a short End Site along their bone; `{`
+// and `}` on their own lines; names are the snake_case joint names; `Frame Time:` with 8 decimals;
+// exactly one frame line per pose. The rest pose (OFFSETs) is the skeleton's T-pose in BVH axes (Y
+// up, facing +Z: BvhFromCamera() of the skeleton's camera-aligned rest pose). Each frame's root
+// position and orientation are written in the frame `bvh_from_camera` given with it
+// (geometry/output_frames.h: BvhFromCamera() for camera space turned Y-up; a floor frame's
+// transform later). Frames whose pose is untracked repeat the last tracked pose (the rest pose at
+// the camera origin before the first).
+//
+// Streams frames to disk with bounded memory: frame lines go to `path.frames.tmp` as they come; the
+// hierarchy, which needs the skeleton as it ended (calibration may change it mid-run), and the
+// frame count are written at Finish(), which then appends the frame lines and commits `path`
+// atomically (AtomicOutputFile). Without Finish() no file is left. Thread-compatible.
+class BvhFileWriter {
+ public:
+  // Creates both temporaries; fails if they cannot be created.
+  static StatusOr<std::unique_ptr<BvhFileWriter>> Open(const std::string& path,
+                                                       const BvhWriterOptions& options);
+  ~BvhFileWriter();
+
+  // Appends one frame. Fails on a tracked pose with a non-finite root, or when writing fails.
+  Status WriteFrame(const SkeletonPose& pose, const FrameTransform& bvh_from_camera);
+  // Writes `skeleton` (the skeleton the poses were fitted with) as the hierarchy, then every frame,
+  // and commits the file. Call once.
+  Status Finish(const Skeleton& skeleton);
+
+  int64_t frames() const { return frames_; }
+  const std::string& path() const { return out_.path(); }
+
+ private:
+  BvhFileWriter(AtomicOutputFile out, const BvhWriterOptions& options);
+
+  AtomicOutputFile out_;
+  BvhWriterOptions options_;
+  std::string frames_path_;
+  std::ofstream frames_out_;
+  int64_t frames_ = 0;
+  // The pose an untracked frame repeats (camera space).
+  Eigen::Vector3d root_mm_ = Eigen::Vector3d::Zero();
+  JointRotations rotations_ = IdentityRotations();
+};
+
+// The same BVH for poses held in memory, written to `out`, every frame in BvhFromCamera().
 Status WriteBvh(const Skeleton& skeleton, std::span<const SkeletonPose> poses,
                 const BvhWriterOptions& options, std::ostream& out);
 

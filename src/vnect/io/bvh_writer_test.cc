@@ -1,10 +1,15 @@
 #include "vnect/io/bvh_writer.h"
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "vnect/core/testing/temp_dir.h"
+#include "vnect/geometry/output_frames.h"
 #include "vnect/geometry/rotation.h"
 #include "vnect/io/bvh_reader.h"
 #include "vnect/skeleton/kinematics.h"
@@ -113,6 +118,110 @@ TEST(WriteBvh, RejectsBadOptions) {
   BvhWriterOptions options;
   options.frame_time_s = 0.0;
   EXPECT_FALSE(WriteBvh(Skeleton::Default().value(), {}, options, out).ok());
+}
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(BvhFileWriter, StreamsTheSameFileAsWriteBvhAndCommitsItAtFinish) {
+  const fs::path dir = testing::FreshTempDir("bvh_writer_test", "stream");
+  const Skeleton skeleton = Skeleton::Default().value();
+  std::vector<SkeletonPose> poses = RandomPoses(skeleton, 40, 3);
+  poses[0].state = TrackingState::kUntracked;  // The rest pose at the origin.
+  poses[17].state = TrackingState::kUntracked;  // Repeats frame 16.
+  BvhWriterOptions options;
+  options.frame_time_s = 0.04;
+  std::ostringstream expected;
+  ASSERT_TRUE(WriteBvh(skeleton, poses, options, expected).ok());
+
+  const fs::path path = dir / "motion.bvh";
+  auto writer = BvhFileWriter::Open(path.string(), options);
+  ASSERT_TRUE(writer.ok()) << writer.status().ToString();
+  for (const SkeletonPose& pose : poses) {
+    ASSERT_TRUE((*writer)->WriteFrame(pose, BvhFromCamera()).ok());
+  }
+  EXPECT_FALSE(fs::exists(path)) << "nothing under the final name before Finish";
+  EXPECT_GT(fs::file_size(path.string() + ".frames.tmp"), 40u * 100u) << "frames are on disk";
+  ASSERT_TRUE((*writer)->Finish(skeleton).ok());
+  EXPECT_EQ((*writer)->frames(), 40);
+  EXPECT_EQ(ReadFile(path), expected.str());
+  writer->reset();
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
+      << "the temporaries are gone";
+  fs::remove_all(dir);
+}
+
+TEST(BvhFileWriter, WritesTheHierarchyOfTheSkeletonItIsFinishedWith) {
+  // Calibration replaces the skeleton mid-run: the file's rest pose is the final one.
+  const fs::path dir = testing::FreshTempDir("bvh_writer_test", "calibrated");
+  const Skeleton first = Skeleton::Default(1600.0).value();
+  const Skeleton last = Skeleton::Default(1900.0).value();
+  const fs::path path = dir / "motion.bvh";
+  auto writer = BvhFileWriter::Open(path.string(), {});
+  ASSERT_TRUE(writer.ok());
+  for (const SkeletonPose& pose : RandomPoses(first, 5, 4)) {
+    ASSERT_TRUE((*writer)->WriteFrame(pose, BvhFromCamera()).ok());
+  }
+  ASSERT_TRUE((*writer)->Finish(last).ok());
+  auto clip = ParseBvh(ReadFile(path), path.string());
+  ASSERT_TRUE(clip.ok()) << clip.status().ToString();
+  EXPECT_EQ(clip->num_frames(), 5);
+  for (const auto& joint : clip->joints) {
+    const int j = *JointFromName(joint.name);
+    EXPECT_NEAR(joint.offset.norm(), 0.1 * last.bone_length_mm(j), 1e-5) << joint.name;
+  }
+  fs::remove_all(dir);
+}
+
+// A frame's root goes through the transform given with it (a floor frame's, later): forward
+// kinematics of the file reproduces bvh_from_camera of the fitted joints.
+TEST(BvhFileWriter, WritesEachFrameInTheTransformGivenWithIt) {
+  const fs::path dir = testing::FreshTempDir("bvh_writer_test", "frame");
+  const Skeleton skeleton = Skeleton::Default().value();
+  const std::vector<SkeletonPose> poses = RandomPoses(skeleton, 10, 5);
+  const fs::path path = dir / "motion.bvh";
+  BvhWriterOptions options;
+  options.units_per_mm = 1.0;
+  auto writer = BvhFileWriter::Open(path.string(), options);
+  ASSERT_TRUE(writer.ok());
+  std::vector<FrameTransform> transforms;
+  for (size_t f = 0; f < poses.size(); ++f) {
+    const FrameTransform level_from_tilted(
+        Eigen::AngleAxisd(0.05 * f, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+        Eigen::Vector3d(0.0, 1200.0 + f, -10.0 * f));
+    transforms.push_back(level_from_tilted * BvhFromCamera());
+    ASSERT_TRUE((*writer)->WriteFrame(poses[f], transforms.back()).ok());
+  }
+  ASSERT_TRUE((*writer)->Finish(skeleton).ok());
+  auto clip = ParseBvh(ReadFile(path), path.string());
+  ASSERT_TRUE(clip.ok()) << clip.status().ToString();
+  for (int f = 0; f < clip->num_frames(); ++f) {
+    const std::vector<Eigen::Isometry3d> world = BvhForwardKinematics(*clip, f);
+    for (size_t b = 0; b < clip->joints.size(); ++b) {
+      const int j = *JointFromName(clip->joints[b].name);
+      EXPECT_LT((world[b].translation() - transforms[f].Point(poses[f].joints_3d_global_mm[j])).norm(),
+                1e-3)
+          << "frame " << f << " " << clip->joints[b].name;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(BvhFileWriter, LeavesNothingWithoutFinish) {
+  const fs::path dir = testing::FreshTempDir("bvh_writer_test", "abandoned");
+  {
+    auto writer = BvhFileWriter::Open((dir / "motion.bvh").string(), {});
+    ASSERT_TRUE(writer.ok());
+    const Skeleton skeleton = Skeleton::Default().value();
+    ASSERT_TRUE((*writer)->WriteFrame(RandomPoses(skeleton, 1, 6)[0], BvhFromCamera()).ok());
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  EXPECT_FALSE(BvhFileWriter::Open("/no/such/folder/motion.bvh", {}).ok());
+  fs::remove_all(dir);
 }
 
 }  // namespace

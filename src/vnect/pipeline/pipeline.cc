@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -43,12 +44,33 @@ class FirstError {
   Status status_;
 };
 
+// Runs `body` (returning Status) with any exception it throws turned into an error: the stages
+// and sinks report errors as Status, but a library under them may throw (OpenCV, the standard
+// library), and an exception leaving a thread would end the process (std::terminate) without a
+// message or the outputs. The threads' boundaries are the one place that catches.
+template <typename Body>
+Status CatchExceptions(const std::string& what, Body&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return InternalError(what + " threw an exception: " + e.what());
+  } catch (...) {
+    return InternalError(what + " threw an unknown exception");
+  }
+}
+
 void AppendStageLine(std::string& out, const char* name, const LatencyStats& stats) {
   char line[128];
   std::snprintf(line, sizeof(line), "  %-10s %8.2f %8.2f %8.2f\n", name,
                 stats.QuantileMicros(0.5) / 1000.0, stats.QuantileMicros(0.99) / 1000.0,
                 stats.MeanMicros() / 1000.0);
   out += line;
+}
+
+int64_t MicrosSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() -
+                                                               start)
+      .count();
 }
 
 }  // namespace
@@ -96,6 +118,14 @@ StatusOr<std::unique_ptr<Pipeline>> Pipeline::Create(const PipelineOptions& opti
       new Pipeline(options, std::move(regressor), std::move(back_end)));
 }
 
+std::shared_ptr<const Skeleton> Pipeline::CurrentSkeleton() {
+  const Skeleton& current = back_end_->skeleton();
+  if (skeleton_ == nullptr || skeleton_->rest_offsets() != current.rest_offsets()) {
+    skeleton_ = std::make_shared<const Skeleton>(current);
+  }
+  return skeleton_;
+}
+
 Status Pipeline::ProcessFrame(FrameResult& result) {
   const Frame& frame = result.frame;
   Stopwatch watch;
@@ -116,33 +146,37 @@ Status Pipeline::ProcessFrame(FrameResult& result) {
       ++losses_;
     }
     tracking_ = false;
-    return OkStatus();
+  } else {
+    Observation observation;
+    observation.frame = frame.index;
+    observation.timestamp_us = frame.timestamp_us;
+    observation.image_size = Eigen::Vector2i(frame.bgr.cols, frame.bgr.rows);
+    observation.keypoints_2d = result.estimate.keypoints_2d;
+    observation.joints_3d_mm = result.estimate.joints_3d_mm;
+    watch.Restart();
+    VNECT_ASSIGN_OR_RETURN(pose, back_end_->Process(observation));
+    result.times.back_end_us = watch.ElapsedMicros();
+    pose.frame = frame.index;
+    pose.timestamp_us = frame.timestamp_us;
+    if (!pose.keypoints_2d) pose.keypoints_2d = result.estimate.keypoints_2d;
+    if (!pose.box) pose.box = result.estimate.box;
+    tracking_ = pose.state != TrackingState::kUntracked;
+    if (tracking_ && result.estimate.from_detector) pose.state = TrackingState::kDetected;
   }
-
-  Observation observation;
-  observation.frame = frame.index;
-  observation.timestamp_us = frame.timestamp_us;
-  observation.image_size = Eigen::Vector2i(frame.bgr.cols, frame.bgr.rows);
-  observation.keypoints_2d = result.estimate.keypoints_2d;
-  observation.joints_3d_mm = result.estimate.joints_3d_mm;
-  watch.Restart();
-  VNECT_ASSIGN_OR_RETURN(pose, back_end_->Process(observation));
-  result.times.back_end_us = watch.ElapsedMicros();
-  pose.frame = frame.index;
-  pose.timestamp_us = frame.timestamp_us;
-  if (!pose.keypoints_2d) pose.keypoints_2d = result.estimate.keypoints_2d;
-  if (!pose.box) pose.box = result.estimate.box;
-  tracking_ = pose.state != TrackingState::kUntracked;
+  result.skeleton = CurrentSkeleton();
+  result.camera = camera_;
   return OkStatus();
 }
 
-Status Pipeline::Run(FrameSource& source, const Sink& sink, PipelineSummary* summary) {
+Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& observer,
+                     PipelineSummary* summary) {
   CHECK(summary != nullptr);
   *summary = PipelineSummary();
   BoundedQueue<DecodedFrame> frames(options_.frame_queue_capacity);
   BoundedQueue<ProcessedFrame> results(options_.result_queue_capacity);
   FirstError error;
   dropped_frames_.store(0);
+  camera_ = std::make_shared<const PinholeCamera>(back_end_->camera());
   const bool live = source.live();
   const auto run_start = std::chrono::steady_clock::now();
 
@@ -150,16 +184,18 @@ Status Pipeline::Run(FrameSource& source, const Sink& sink, PipelineSummary* sum
     while (!stop_requested_.load()) {
       DecodedFrame item;
       item.decode_start = std::chrono::steady_clock::now();
-      auto next = source.Next();
-      if (!next.ok()) {
-        error.Set(next.status().WithContext("reading " + source.description()));
+      std::optional<Frame> decoded;
+      Status status = CatchExceptions("decoding", [&]() -> Status {
+        VNECT_ASSIGN_OR_RETURN(decoded, source.Next());
+        return OkStatus();
+      });
+      if (!status.ok()) {
+        error.Set(status.WithContext("reading " + source.description()));
         break;
       }
-      if (!next->has_value()) break;
-      item.frame = std::move(**next);
-      item.decode_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                           std::chrono::steady_clock::now() - item.decode_start)
-                           .count();
+      if (!decoded.has_value()) break;
+      item.frame = std::move(*decoded);
+      item.decode_us = MicrosSince(item.decode_start);
       if (live) {
         int discarded = frames.PushDroppingOldest(std::move(item));
         if (discarded < 0) break;
@@ -177,9 +213,11 @@ Status Pipeline::Run(FrameSource& source, const Sink& sink, PipelineSummary* sum
       processed.decode_start = item->decode_start;
       processed.result.frame = std::move(item->frame);
       processed.result.times.decode_us = item->decode_us;
-      Status status = ProcessFrame(processed.result);
+      const std::string where = "frame " + std::to_string(processed.result.frame.index);
+      Status status = CatchExceptions("processing " + where,
+                                      [&] { return ProcessFrame(processed.result); });
       if (!status.ok()) {
-        error.Set(status.WithContext("frame " + std::to_string(processed.result.frame.index)));
+        error.Set(status.WithContext(where));
         frames.Close();
         break;
       }
@@ -195,36 +233,50 @@ Status Pipeline::Run(FrameSource& source, const Sink& sink, PipelineSummary* sum
   };
   while (std::optional<ProcessedFrame> item = results.Pop()) {
     FrameResult& result = item->result;
+    const std::string where = "frame " + std::to_string(result.frame.index);
     Stopwatch watch;
-    Status status = sink(result);
-    result.times.sink_us = watch.ElapsedMicros();
+    Status status = CatchExceptions("writing " + where, [&] { return sink.Write(result); });
     if (!status.ok()) {
       error.Set(status);
       stop_all();
       break;
     }
-    result.times.latency_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                                  std::chrono::steady_clock::now() - item->decode_start)
-                                  .count();
+    result.times.sink_us = watch.ElapsedMicros();
+    result.times.latency_us = MicrosSince(item->decode_start);
     ++summary->frames;
-    if (result.pose.state != TrackingState::kUntracked) ++summary->tracked_frames;
+    const bool tracked = result.pose.state != TrackingState::kUntracked;
+    if (tracked) ++summary->tracked_frames;
+    summary->dropped_frames = dropped_frames_.load();
+    summary->losses = losses_;
     summary->decode.Add(result.times.decode_us);
     summary->regressor.Add(result.times.regressor_us);
-    if (result.pose.state != TrackingState::kUntracked) {
-      summary->back_end.Add(result.times.back_end_us);
-    }
+    if (tracked) summary->back_end.Add(result.times.back_end_us);
     summary->sink.Add(result.times.sink_us);
     summary->latency.Add(result.times.latency_us);
+    if (observer) {
+      status = CatchExceptions("the observer of " + where, [&] {
+        observer(result, *summary);
+        return OkStatus();
+      });
+      if (!status.ok()) {
+        error.Set(status);
+        stop_all();
+        break;
+      }
+    }
+    if (sink.quit_requested()) stop_requested_.store(true);
   }
-  // The source ended, or a stop was requested: let the threads finish.
+  // The source ended, a stop was requested, or something failed: let the threads finish.
   if (!error.Get().ok()) stop_all();
   decoder.join();
   processor.join();
   summary->dropped_frames = dropped_frames_.load();
   summary->losses = losses_;
-  summary->wall_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                         std::chrono::steady_clock::now() - run_start)
-                         .count();
+  // The outputs hold the frames written, after an error too.
+  if (summary->frames > 0) {
+    error.Set(CatchExceptions("finishing the outputs", [&] { return sink.Finish(); }));
+  }
+  summary->wall_us = MicrosSince(run_start);
   return error.Get();
 }
 

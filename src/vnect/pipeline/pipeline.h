@@ -8,10 +8,11 @@
 
 #include "vnect/core/pose.h"
 #include "vnect/core/status.h"
+#include "vnect/output/frame_result.h"
+#include "vnect/output/frame_sink.h"
 #include "vnect/pipeline/latency_stats.h"
 #include "vnect/pipeline/pose_back_end.h"
 #include "vnect/regressor/pose_regressor.h"
-#include "vnect/video/frame.h"
 #include "vnect/video/frame_source.h"
 
 namespace vnect {
@@ -25,23 +26,6 @@ struct PipelineOptions {
   int result_queue_capacity = 2;
 
   Status Validate() const;
-};
-
-// Wall time of each stage for one frame, µs.
-struct StageTimes {
-  int64_t decode_us = 0;     // FrameSource::Next(): decoding (and, live, waiting for the camera).
-  int64_t regressor_us = 0;  // PoseRegressor::Process(): person localisation + CNN.
-  int64_t back_end_us = 0;   // PoseBackEnd::Process(): filters, retarget, fit, filter.
-  int64_t sink_us = 0;       // The caller's sink: output writing, overlay, display.
-  int64_t latency_us = 0;    // From the start of decoding to the end of the sink.
-};
-
-// Everything the pipeline knows about one frame, handed to the sink.
-struct FrameResult {
-  Frame frame;
-  PoseEstimate estimate;  // The regressor's raw per-frame output (K_t, P^L_t).
-  SkeletonPose pose;      // The back end's output; state kUntracked when nobody was found.
-  StageTimes times;
 };
 
 struct PipelineSummary {
@@ -59,28 +43,33 @@ struct PipelineSummary {
 
 // Frame source → PoseRegressor → PoseBackEnd → sink, on three threads (decode; CNN + back end;
 // the caller's thread for the sink) so that decoding and output writing overlap the CNN. Results
-// reach the sink in frame order. Tracking states (paper §4.1): a frame where the regressor finds
-// nobody becomes kUntracked (no skeleton is invented) and resets the back end, so that when the
-// person returns the fitter starts afresh from the new observation. This is the only place that
-// knows about threads, queues and clocks; the stages are thread-unaware.
+// reach the sink in frame order. Tracking states (paper §4.1; docs/architecture.md, "The data
+// model"): a frame where the regressor finds nobody becomes kUntracked (no skeleton is invented)
+// and resets the back end, so that when the person returns the fitter starts afresh from the new
+// observation; a fitted frame whose person the regressor (re)found by a full-image detection is
+// kDetected, any other fitted frame kTracked. Each result carries the back end's skeleton and
+// camera. This is the only place that knows about threads, queues and clocks; the stages are
+// thread-unaware.
 class Pipeline {
  public:
-  // The sink sees every processed frame in order; an error from it stops the run.
-  using Sink = std::function<Status(const FrameResult&)>;
+  // Called on the caller's thread after the sink wrote a frame, with the frame's complete times
+  // and the counts so far.
+  using Observer = std::function<void(const FrameResult&, const PipelineSummary& so_far)>;
 
   static StatusOr<std::unique_ptr<Pipeline>> Create(const PipelineOptions& options,
                                                     std::unique_ptr<PoseRegressor> regressor,
                                                     std::unique_ptr<PoseBackEnd> back_end);
 
-  // Runs until the source ends, RequestStop() is called, or a stage fails (that error is
-  // returned; the summary of what was done is still in `summary`). Call once.
-  Status Run(FrameSource& source, const Sink& sink, PipelineSummary* summary);
+  // Runs until the source ends, RequestStop() is called, the sink asks to quit, or something fails:
+  // a stage's or the sink's error, or an exception thrown on any of the threads (returned as
+  // kInternal naming the frame). Then, if any frame was written, finishes the sink, after an error
+  // too, so its outputs hold the frames done (a failing sink leaves out itself, see SinkList); the
+  // first error is returned and the summary of what was done is in `summary`. Call once.
+  Status Run(FrameSource& source, FrameSink& sink, const Observer& observer,
+             PipelineSummary* summary);
 
   // Thread-safe (and async-signal-safe): the run finishes the frames in flight and returns OK.
   void RequestStop() { stop_requested_.store(true); }
-
-  // Frames dropped so far in the current run (live sources); thread-safe, for progress lines.
-  int64_t dropped_frames() const { return dropped_frames_.load(); }
 
   const PoseRegressor& regressor() const { return *regressor_; }
 
@@ -91,10 +80,14 @@ class Pipeline {
 
   // The CNN + back end for one frame, with the tracking-state logic.
   Status ProcessFrame(FrameResult& result);
+  // The back end's skeleton as a shared object, new only when it changed.
+  std::shared_ptr<const Skeleton> CurrentSkeleton();
 
   PipelineOptions options_;
   std::unique_ptr<PoseRegressor> regressor_;
   std::unique_ptr<PoseBackEnd> back_end_;
+  std::shared_ptr<const Skeleton> skeleton_;
+  std::shared_ptr<const PinholeCamera> camera_;
   std::atomic<bool> stop_requested_{false};
   std::atomic<int64_t> dropped_frames_{0};
   bool tracking_ = false;  // The previous frame had a skeleton.

@@ -1,11 +1,19 @@
 #include "vnect/pipeline/pipeline.h"
 
 #include <chrono>
+#include <filesystem>
+#include <functional>
 #include <set>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "vnect/core/testing/temp_dir.h"
+#include "vnect/io/bvh_reader.h"
+#include "vnect/io/pose_jsonl.h"
+#include "vnect/output/run_outputs.h"
 
 namespace vnect {
 namespace {
@@ -15,7 +23,8 @@ cv::Mat FrameShowing(bool person) {
   return cv::Mat(8, 8, CV_8UC3, person ? cv::Scalar(200, 0, 0) : cv::Scalar(0, 0, 0));
 }
 
-// A regressor that finds a person exactly when FrameShowing(true) made the frame.
+// A regressor that finds a person exactly when FrameShowing(true) made the frame; like BlazePose,
+// it reports the first such frame after one without a person as found by its detector.
 class FakeRegressor : public PoseRegressor {
  public:
   explicit FakeRegressor(std::chrono::microseconds delay = {}) : delay_(delay) {}
@@ -24,9 +33,14 @@ class FakeRegressor : public PoseRegressor {
     if (fail_at_timestamp_us >= 0 && timestamp_us == fail_at_timestamp_us) {
       return InternalError("the network failed");
     }
+    if (throw_at_timestamp_us >= 0 && timestamp_us == throw_at_timestamp_us) {
+      throw std::runtime_error("cv::Exception from deep inside");
+    }
     if (delay_.count() > 0) std::this_thread::sleep_for(delay_);
     PoseEstimate estimate;
     estimate.detected = bgr.at<cv::Vec3b>(0, 0)[0] > 0;
+    estimate.from_detector = estimate.detected && searching_;
+    searching_ = !estimate.detected;
     for (auto& kp : estimate.keypoints_2d) kp = {Eigen::Vector2d(4, 4), 0.9};
     estimate.box = BoundingBox{1, 1, 7, 7};
     return estimate;
@@ -35,36 +49,61 @@ class FakeRegressor : public PoseRegressor {
   std::string name() const override { return "fake"; }
 
   int64_t fail_at_timestamp_us = -1;
+  int64_t throw_at_timestamp_us = -1;
 
  private:
   std::chrono::microseconds delay_;
+  bool searching_ = true;
 };
 
-// Records what it was given; reports kDetected on its first frame after a reset.
+// Records what it was given; every pose it returns is kTracked (the pipeline decides kDetected).
+// Its skeleton changes once, at `recalibrate_at_frame`, as calibration does.
 class FakeBackEnd : public PoseBackEnd {
  public:
   struct Log {
     std::vector<int64_t> frames;
     int resets = 0;
   };
-  explicit FakeBackEnd(Log* log) : log_(log) {}
+  explicit FakeBackEnd(Log* log, int64_t recalibrate_at_frame = -1)
+      : log_(log), recalibrate_at_frame_(recalibrate_at_frame) {}
   StatusOr<SkeletonPose> Process(const Observation& observation) override {
     log_->frames.push_back(observation.frame);
+    if (observation.frame == recalibrate_at_frame_) skeleton_ = *Skeleton::Default(1900.0);
     SkeletonPose pose;
     pose.frame = observation.frame;
     pose.timestamp_us = observation.timestamp_us;
-    pose.state = fresh_ ? TrackingState::kDetected : TrackingState::kTracked;
-    fresh_ = false;
+    pose.state = TrackingState::kTracked;
+    pose.root_mm = Eigen::Vector3d(0, 0, 3000);
+    for (auto& q : pose.joint_rotations) q.setIdentity();
     return pose;
   }
-  void Reset() override {
-    ++log_->resets;
-    fresh_ = true;
-  }
+  void Reset() override { ++log_->resets; }
+  const Skeleton& skeleton() const override { return skeleton_; }
+  const PinholeCamera& camera() const override { return camera_; }
 
  private:
   Log* log_;
-  bool fresh_ = true;
+  int64_t recalibrate_at_frame_;
+  Skeleton skeleton_ = *Skeleton::Default(1600.0);
+  PinholeCamera camera_{10, 10, 4, 4, 8, 8};
+};
+
+// A sink that hands each frame to a function; `finished` counts Finish() calls.
+class CallbackSink : public FrameSink {
+ public:
+  explicit CallbackSink(std::function<Status(const FrameResult&)> write = nullptr)
+      : write_(std::move(write)) {}
+  Status Write(const FrameResult& result) override {
+    return write_ ? write_(result) : OkStatus();
+  }
+  Status Finish() override {
+    ++finished;
+    return OkStatus();
+  }
+  int finished = 0;
+
+ private:
+  std::function<Status(const FrameResult&)> write_;
 };
 
 // A source of generated frames; `live` makes it behave like a camera (never waits for anyone).
@@ -92,9 +131,10 @@ class FakeSource : public FrameSource {
 };
 
 std::unique_ptr<Pipeline> MakePipeline(std::unique_ptr<FakeRegressor> regressor,
-                                       FakeBackEnd::Log* log, PipelineOptions options = {}) {
+                                       FakeBackEnd::Log* log, PipelineOptions options = {},
+                                       int64_t recalibrate_at_frame = -1) {
   auto pipeline = Pipeline::Create(options, std::move(regressor),
-                                   std::make_unique<FakeBackEnd>(log));
+                                   std::make_unique<FakeBackEnd>(log, recalibrate_at_frame));
   CHECK(pipeline.ok()) << pipeline.status().ToString();
   return std::move(pipeline).value();
 }
@@ -108,10 +148,14 @@ TEST(Pipeline, FileSourceGivesEveryFrameInOrderWithTrackingStates) {
   auto pipeline = MakePipeline(std::make_unique<FakeRegressor>(), &log);
 
   std::vector<FrameResult> seen;
+  CallbackSink sink([&](const FrameResult& r) {
+    seen.push_back(r);
+    return OkStatus();
+  });
   PipelineSummary summary;
-  Status status = pipeline->Run(
-      source, [&](const FrameResult& r) { seen.push_back(r); return OkStatus(); }, &summary);
+  Status status = pipeline->Run(source, sink, nullptr, &summary);
   ASSERT_TRUE(status.ok()) << status.ToString();
+  EXPECT_EQ(sink.finished, 1);
 
   ASSERT_EQ(seen.size(), 30u);
   for (int i = 0; i < 30; ++i) {
@@ -131,10 +175,10 @@ TEST(Pipeline, FileSourceGivesEveryFrameInOrderWithTrackingStates) {
   // frame after the person returned re-initialised it.
   EXPECT_EQ(log.frames.size(), 25u);
   EXPECT_EQ(log.resets, 1);
-  EXPECT_EQ(seen[0].pose.state, TrackingState::kDetected);
-  EXPECT_EQ(seen[9].pose.state, TrackingState::kTracked);
-  EXPECT_EQ(seen[15].pose.state, TrackingState::kDetected);
-  EXPECT_EQ(seen[16].pose.state, TrackingState::kTracked);
+  // "detected" exactly where the regressor's detector found the person (the back end only ever
+  // says kTracked).
+  for (int i : {0, 15}) EXPECT_EQ(seen[i].pose.state, TrackingState::kDetected) << i;
+  for (int i : {1, 9, 16, 29}) EXPECT_EQ(seen[i].pose.state, TrackingState::kTracked) << i;
 
   EXPECT_EQ(summary.frames, 30);
   EXPECT_EQ(summary.tracked_frames, 25);
@@ -153,14 +197,11 @@ TEST(Pipeline, SlowFileConsumerLosesNothing) {
   PipelineSummary summary;
   int64_t expected = 0;
   bool in_order = true;
-  ASSERT_TRUE(pipeline
-                  ->Run(source,
-                        [&](const FrameResult& r) {
-                          in_order &= r.frame.index == expected++;
-                          return OkStatus();
-                        },
-                        &summary)
-                  .ok());
+  CallbackSink sink([&](const FrameResult& r) {
+    in_order &= r.frame.index == expected++;
+    return OkStatus();
+  });
+  ASSERT_TRUE(pipeline->Run(source, sink, nullptr, &summary).ok());
   EXPECT_TRUE(in_order);
   EXPECT_EQ(summary.frames, 40);
   EXPECT_EQ(summary.dropped_frames, 0);
@@ -176,14 +217,11 @@ TEST(Pipeline, LiveSourceDropsFramesInsteadOfQueueing) {
       MakePipeline(std::make_unique<FakeRegressor>(std::chrono::microseconds(3000)), &log, options);
   std::vector<int64_t> indices;
   PipelineSummary summary;
-  ASSERT_TRUE(pipeline
-                  ->Run(source,
-                        [&](const FrameResult& r) {
-                          indices.push_back(r.frame.index);
-                          return OkStatus();
-                        },
-                        &summary)
-                  .ok());
+  CallbackSink sink([&](const FrameResult& r) {
+    indices.push_back(r.frame.index);
+    return OkStatus();
+  });
+  ASSERT_TRUE(pipeline->Run(source, sink, nullptr, &summary).ok());
   EXPECT_GT(summary.dropped_frames, 0);
   EXPECT_LT(summary.frames, 400);
   // Every decoded frame was either processed or counted as dropped (at most the queues' worth
@@ -197,12 +235,10 @@ TEST(Pipeline, SinkErrorStopsTheRun) {
   FakeBackEnd::Log log;
   auto pipeline = MakePipeline(std::make_unique<FakeRegressor>(), &log);
   PipelineSummary summary;
-  Status status = pipeline->Run(
-      source,
-      [&](const FrameResult& r) {
-        return r.frame.index == 5 ? UnavailableError("disk full") : OkStatus();
-      },
-      &summary);
+  CallbackSink sink([&](const FrameResult& r) {
+    return r.frame.index == 5 ? UnavailableError("disk full") : OkStatus();
+  });
+  Status status = pipeline->Run(source, sink, nullptr, &summary);
   EXPECT_EQ(status.code(), StatusCode::kUnavailable);
   EXPECT_EQ(summary.frames, 5);
   EXPECT_LT(source.decoded(), 100) << "decoding stopped too";
@@ -215,10 +251,12 @@ TEST(Pipeline, RegressorErrorIsReturnedWithTheFrame) {
   regressor->fail_at_timestamp_us = 7 * 40000;
   auto pipeline = MakePipeline(std::move(regressor), &log);
   PipelineSummary summary;
-  Status status = pipeline->Run(source, [](const FrameResult&) { return OkStatus(); }, &summary);
+  CallbackSink sink;
+  Status status = pipeline->Run(source, sink, nullptr, &summary);
   EXPECT_EQ(status.code(), StatusCode::kInternal);
   EXPECT_NE(status.message().find("frame 7"), std::string::npos) << status.ToString();
   EXPECT_EQ(summary.frames, 7);
+  EXPECT_EQ(sink.finished, 1) << "the outputs hold the 7 frames done";
 }
 
 TEST(Pipeline, RequestStopEndsTheRunCleanly) {
@@ -226,16 +264,109 @@ TEST(Pipeline, RequestStopEndsTheRunCleanly) {
   FakeBackEnd::Log log;
   auto pipeline = MakePipeline(std::make_unique<FakeRegressor>(), &log);
   PipelineSummary summary;
-  Status status = pipeline->Run(
-      source,
-      [&](const FrameResult& r) {
-        if (r.frame.index == 10) pipeline->RequestStop();
-        return OkStatus();
-      },
-      &summary);
+  CallbackSink sink([&](const FrameResult& r) {
+    if (r.frame.index == 10) pipeline->RequestStop();
+    return OkStatus();
+  });
+  Status status = pipeline->Run(source, sink, nullptr, &summary);
   EXPECT_TRUE(status.ok()) << status.ToString();
   EXPECT_GE(summary.frames, 11);
   EXPECT_LT(summary.frames, 1000);
+}
+
+TEST(Pipeline, EachResultCarriesTheSkeletonItWasFittedWithAndTheCamera) {
+  FakeSource source(std::vector<bool>(12, true), /*live=*/false);
+  FakeBackEnd::Log log;
+  auto pipeline = MakePipeline(std::make_unique<FakeRegressor>(), &log, {},
+                               /*recalibrate_at_frame=*/5);
+  std::vector<std::shared_ptr<const Skeleton>> skeletons;
+  CallbackSink sink([&](const FrameResult& r) {
+    EXPECT_NE(r.camera, nullptr);
+    skeletons.push_back(r.skeleton);
+    return OkStatus();
+  });
+  PipelineSummary summary;
+  ASSERT_TRUE(pipeline->Run(source, sink, nullptr, &summary).ok());
+  ASSERT_EQ(skeletons.size(), 12u);
+  for (int i = 0; i < 12; ++i) {
+    ASSERT_NE(skeletons[i], nullptr);
+    EXPECT_NEAR(skeletons[i]->HeightMm(), i < 5 ? 1600.0 : 1900.0, 1e-6) << i;
+    // One object per skeleton: a new one exactly when it changed.
+    if (i > 0) EXPECT_EQ(skeletons[i] == skeletons[i - 1], i != 5) << i;
+  }
+}
+
+TEST(Pipeline, ObserverSeesTheSinksTimeAndTheLatency) {
+  FakeSource source(std::vector<bool>(5, true), /*live=*/false);
+  FakeBackEnd::Log log;
+  auto pipeline = MakePipeline(std::make_unique<FakeRegressor>(), &log);
+  CallbackSink sink([](const FrameResult&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return OkStatus();
+  });
+  int observed = 0;
+  PipelineSummary summary;
+  ASSERT_TRUE(pipeline
+                  ->Run(source, sink,
+                        [&](const FrameResult& r, const PipelineSummary& so_far) {
+                          ++observed;
+                          EXPECT_EQ(so_far.frames, observed);
+                          EXPECT_GE(r.times.sink_us, 2000);
+                          EXPECT_GE(r.times.latency_us, r.times.sink_us);
+                        },
+                        &summary)
+                  .ok());
+  EXPECT_EQ(observed, 5);
+  EXPECT_GE(summary.sink.QuantileMicros(0.5), 2000);
+}
+
+// A stage that throws (here the CNN stage at frame 7) ends the run with an error naming the frame
+// and what was thrown, not std::terminate; the outputs are finished with the 7 frames done.
+TEST(Pipeline, StageThatThrowsEndsTheRunWithAnErrorAndFinishedOutputs) {
+  namespace fs = std::filesystem;
+  const fs::path dir = testing::FreshTempDir("pipeline_test", "throws");
+  FakeSource source(std::vector<bool>(20, true), /*live=*/false);
+  FakeBackEnd::Log log;
+  auto regressor = std::make_unique<FakeRegressor>();
+  regressor->throw_at_timestamp_us = 7 * 40000;
+  auto pipeline = MakePipeline(std::move(regressor), &log);
+  RunOutputsOptions outputs;
+  outputs.json_path = (dir / "poses.jsonl").string();
+  outputs.bvh_path = (dir / "motion.bvh").string();
+  auto sinks = OpenRunOutputs(outputs, StreamInfo{.fps = 25.0, .frame_size = cv::Size(8, 8)});
+  ASSERT_TRUE(sinks.ok()) << sinks.status().ToString();
+  PipelineSummary summary;
+  Status status = pipeline->Run(source, **sinks, nullptr, &summary);
+  EXPECT_EQ(status.code(), StatusCode::kInternal);
+  EXPECT_NE(status.message().find("frame 7"), std::string::npos) << status.ToString();
+  EXPECT_NE(status.message().find("cv::Exception from deep inside"), std::string::npos)
+      << status.ToString();
+  EXPECT_EQ(summary.frames, 7);
+
+  EXPECT_EQ((*sinks)->files().size(), 2u);
+  auto poses = ReadPoses(outputs.json_path);
+  ASSERT_TRUE(poses.ok()) << poses.status().ToString();
+  EXPECT_EQ(poses->size(), 7u);
+  auto bvh = ReadBvh(outputs.bvh_path);
+  ASSERT_TRUE(bvh.ok()) << bvh.status().ToString();
+  EXPECT_EQ(bvh->num_frames(), 7);
+  fs::remove_all(dir);
+}
+
+TEST(Pipeline, SinkThatThrowsEndsTheRunWithAnError) {
+  FakeSource source(std::vector<bool>(20, true), /*live=*/false);
+  FakeBackEnd::Log log;
+  auto pipeline = MakePipeline(std::make_unique<FakeRegressor>(), &log);
+  CallbackSink sink([](const FrameResult& r) -> Status {
+    if (r.frame.index == 3) throw std::out_of_range("vector::at");
+    return OkStatus();
+  });
+  PipelineSummary summary;
+  Status status = pipeline->Run(source, sink, nullptr, &summary);
+  EXPECT_EQ(status.code(), StatusCode::kInternal);
+  EXPECT_NE(status.message().find("writing frame 3"), std::string::npos) << status.ToString();
+  EXPECT_NE(status.message().find("vector::at"), std::string::npos) << status.ToString();
+  EXPECT_EQ(summary.frames, 3);
 }
 
 TEST(PipelineOptions, RejectsEmptyQueues) {

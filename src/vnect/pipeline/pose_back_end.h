@@ -3,6 +3,8 @@
 #include "vnect/core/observation.h"
 #include "vnect/core/pose.h"
 #include "vnect/core/status.h"
+#include "vnect/geometry/camera.h"
+#include "vnect/skeleton/skeleton.h"
 
 namespace vnect {
 
@@ -13,11 +15,17 @@ namespace vnect {
 class PoseBackEnd {
  public:
   virtual ~PoseBackEnd() = default;
-  // `observation` is of a frame where the regressor found the person.
+  // `observation` is of a frame where the regressor found the person. The pose's state is
+  // kTracked (a skeleton) or kUntracked (too little to fit); the pipeline decides kDetected.
   virtual StatusOr<SkeletonPose> Process(const Observation& observation) = 0;
   // Forgets all temporal state (filters, warm start): the next Process() initialises afresh.
-  // Called when the person is lost.
+  // Called when the person is lost. Keeps the skeleton.
   virtual void Reset() = 0;
+  // The skeleton the poses are fitted with, as it is after the last Process() (calibration
+  // replaces the default proportions once).
+  virtual const Skeleton& skeleton() const = 0;
+  // The camera of the fit.
+  virtual const PinholeCamera& camera() const = 0;
 };
 
 }  // namespace vnect

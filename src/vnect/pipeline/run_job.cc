@@ -1,11 +1,10 @@
 #include "vnect/pipeline/run_job.h"
 
-#include <filesystem>
+#include <optional>
 #include <utility>
 
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
-#include "vnect/io/bvh_writer.h"
 #include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/pipeline/skeleton_tracker_back_end.h"
 
@@ -23,12 +22,6 @@ Status RunJobOptions::Validate() const {
     return InvalidArgumentError("--person-height-mm must be a person's height in mm, (500, 3000)");
   }
   if (calibration_frames < 0) return InvalidArgumentError("--calibration-frames must be >= 0");
-  if (!bvh_path.empty()) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(bvh_path, ec)) {
-      return InvalidArgumentError("--bvh '" + bvh_path + "' is a folder; give a file name");
-    }
-  }
   VNECT_RETURN_IF_ERROR(outputs.Validate());
   return pipeline.Validate();
 }
@@ -56,16 +49,9 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
                            PinholeCamera::FromVerticalFov(options.vertical_fov_deg, size.width,
                                                           size.height));
   }
-  const cv::Matx33d camera_matrix(camera->fx(), 0, camera->cx(), 0, camera->fy(), camera->cy(), 0,
-                                  0, 1);
-  RunOutputsOptions outputs_options = options.outputs;
-  outputs_options.person_height_mm = options.person_height_mm;
-  VNECT_ASSIGN_OR_RETURN(job->outputs_, RunOutputs::Open(outputs_options, job->source_->fps(),
-                                                         size, camera_matrix));
-  if (!options.bvh_path.empty()) {
-    VNECT_ASSIGN_OR_RETURN(AtomicOutputFile bvh, AtomicOutputFile::Open(options.bvh_path));
-    job->bvh_.emplace(std::move(bvh));
-  }
+  VNECT_ASSIGN_OR_RETURN(
+      job->outputs_,
+      OpenRunOutputs(options.outputs, StreamInfo{.fps = job->source_->fps(), .frame_size = size}));
 
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<PoseRegressor> regressor,
                          CreatePoseRegressor(options.model, options.regressor));
@@ -75,57 +61,20 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   tracker_options.calibration_frames = options.calibration_frames;
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<SkeletonTracker> tracker,
                          SkeletonTracker::Create(tracker_options));
-  auto back_end = std::make_unique<SkeletonTrackerBackEnd>(std::move(tracker));
-  job->back_end_ = back_end.get();
-  VNECT_ASSIGN_OR_RETURN(job->pipeline_,
-                         Pipeline::Create(options.pipeline, std::move(regressor),
-                                          std::move(back_end)));
+  VNECT_ASSIGN_OR_RETURN(
+      job->pipeline_,
+      Pipeline::Create(options.pipeline, std::move(regressor),
+                       std::make_unique<SkeletonTrackerBackEnd>(std::move(tracker), *camera)));
   return job;
 }
 
 RunJob::~RunJob() = default;
 
 Status RunJob::Run(const Observer& observer, PipelineSummary* summary) {
-  CHECK(pipeline_ != nullptr) << "Run() called twice";
-  PipelineSummary so_far;
-  Status status = pipeline_->Run(
-      *source_,
-      [&](const FrameResult& result) -> Status {
-        VNECT_RETURN_IF_ERROR(outputs_->Write(result));
-        if (bvh_) {
-          // The BVH needs every frame's rotations and root, nothing else.
-          SkeletonPose& kept = bvh_poses_.emplace_back(result.pose);
-          kept.keypoints_2d.reset();
-          kept.box.reset();
-        }
-        ++so_far.frames;
-        if (result.pose.state != TrackingState::kUntracked) ++so_far.tracked_frames;
-        so_far.dropped_frames = pipeline_->dropped_frames();
-        if (observer) observer(result, so_far);
-        if (outputs_->quit_requested()) pipeline_->RequestStop();
-        return OkStatus();
-      },
-      summary);
-  VNECT_RETURN_IF_ERROR(status);
+  CHECK(!ran_) << "Run() called twice";
+  ran_ = true;
+  VNECT_RETURN_IF_ERROR(pipeline_->Run(*source_, *outputs_, observer, summary));
   if (summary->frames == 0) return OutOfRangeError("no frame was processed");
-  if (bvh_) {
-    // The skeleton as it ended (calibrated, if --calibration-frames), at the source's frame rate.
-    BvhWriterOptions bvh_options;
-    bvh_options.frame_time_s = 1.0 / source_->fps();
-    VNECT_RETURN_IF_ERROR(WriteBvh(back_end_->tracker().skeleton(), bvh_poses_, bvh_options,
-                                   bvh_->stream())
-                              .WithContext("--bvh " + options_.bvh_path));
-  }
-  VNECT_RETURN_IF_ERROR(outputs_->Finish());
-  if (!options_.outputs.json_path.empty()) written_files_.push_back(options_.outputs.json_path);
-  if (!options_.outputs.overlay_path.empty()) {
-    written_files_.push_back(options_.outputs.overlay_path);
-  }
-  if (bvh_) {
-    VNECT_RETURN_IF_ERROR(bvh_->Commit());
-    bvh_.reset();
-    written_files_.push_back(options_.bvh_path);
-  }
   return OkStatus();
 }
 

@@ -1,22 +1,18 @@
 #pragma once
 
-#include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "vnect/core/status.h"
-#include "vnect/io/atomic_output_file.h"
+#include "vnect/output/run_outputs.h"
+#include "vnect/output/sink_list.h"
 #include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/pipeline/pipeline.h"
 #include "vnect/pipeline/regressor_factory.h"
-#include "vnect/pipeline/run_outputs.h"
 #include "vnect/video/frame_source.h"
 
 namespace vnect {
-
-class SkeletonTrackerBackEnd;
 
 // Everything `vnect run` does, as one configurable unit (the CLI maps flags onto this; the
 // end-to-end benchmark and tests use it directly).
@@ -37,50 +33,41 @@ struct RunJobOptions {
   int calibration_frames = 0;
   // Steadiness against latency of the back end's filters (cnn_tracker_options.h).
   Smoothing smoothing = Smoothing::kSmooth;
-  // BVH of the whole run; empty = none.
-  std::string bvh_path;
   RunOutputsOptions outputs;
   PipelineOptions pipeline;
 
   Status Validate() const;
-  bool HasOutput() const {
-    return !outputs.json_path.empty() || !outputs.overlay_path.empty() || outputs.display ||
-           !bvh_path.empty() || outputs.vmc.has_value() || outputs.websocket.has_value();
-  }
 };
 
 // A prepared run: Create() opens the source, every output and the networks, so that any bad input
-// fails before a frame is processed; Run() processes the source and commits the outputs.
+// fails before a frame is processed; Run() processes the source and finishes the outputs.
 class RunJob {
  public:
-  // Called on the caller's thread after each frame is written.
-  using Observer = std::function<void(const FrameResult&, const PipelineSummary& so_far)>;
+  using Observer = Pipeline::Observer;
 
   static StatusOr<std::unique_ptr<RunJob>> Create(const RunJobOptions& options);
   ~RunJob();
 
-  // Processes the source to its end (or RequestStop(), or the window closing), then commits every
-  // output. On error nothing is committed.
+  // Processes the source to its end (or RequestStop(), or the window closing), then finishes every
+  // output. On an error the outputs that did not fail hold the frames done (written_files() lists
+  // them); a run in which no frame was processed leaves no file.
   Status Run(const Observer& observer, PipelineSummary* summary);
   // Thread-safe and async-signal-safe.
   void RequestStop() { pipeline_->RequestStop(); }
 
   const FrameSource& source() const { return *source_; }
   std::string regressor_name() const { return pipeline_->regressor().name(); }
-  // The output files, once Run() has committed them.
-  const std::vector<std::string>& written_files() const { return written_files_; }
+  // The output files, once Run() has finished them.
+  std::vector<std::string> written_files() const { return outputs_->files(); }
 
  private:
   RunJob() = default;
 
   RunJobOptions options_;
   std::unique_ptr<FrameSource> source_;
-  std::unique_ptr<RunOutputs> outputs_;
+  std::unique_ptr<SinkList> outputs_;
   std::unique_ptr<Pipeline> pipeline_;
-  const SkeletonTrackerBackEnd* back_end_ = nullptr;  // Owned by pipeline_.
-  std::optional<AtomicOutputFile> bvh_;
-  std::vector<SkeletonPose> bvh_poses_;  // Every frame, for the BVH written at the end.
-  std::vector<std::string> written_files_;
+  bool ran_ = false;
 };
 
 }  // namespace vnect

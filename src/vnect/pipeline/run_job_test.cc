@@ -173,7 +173,7 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   options.model = "full";
   options.regressor.model_dir = VNECT_MODEL_DIR;
   options.outputs.json_path = (dir / "poses.jsonl").string();
-  options.bvh_path = (dir / "motion.bvh").string();
+  options.outputs.bvh_path = (dir / "motion.bvh").string();
   auto job = RunJob::Create(options);
   ASSERT_TRUE(job.ok()) << job.status().ToString();
 
@@ -267,7 +267,7 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   auto poses = ReadPoses(options.outputs.json_path);
   ASSERT_TRUE(poses.ok()) << poses.status().ToString();
   EXPECT_EQ(static_cast<int64_t>(poses->size()), summary.frames);
-  EXPECT_TRUE(fs::exists(options.bvh_path));
+  EXPECT_TRUE(fs::exists(options.outputs.bvh_path));
   fs::remove_all(dir);
 }
 

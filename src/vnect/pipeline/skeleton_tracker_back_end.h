@@ -8,20 +8,22 @@
 namespace vnect {
 
 // The production back end: SkeletonTracker (paper §4.2) behind the pipeline's PoseBackEnd.
+// `camera` is the one the tracker was created with.
 class SkeletonTrackerBackEnd : public PoseBackEnd {
  public:
-  explicit SkeletonTrackerBackEnd(std::unique_ptr<SkeletonTracker> tracker)
-      : tracker_(std::move(tracker)) {}
+  SkeletonTrackerBackEnd(std::unique_ptr<SkeletonTracker> tracker, const PinholeCamera& camera)
+      : tracker_(std::move(tracker)), camera_(camera) {}
 
   StatusOr<SkeletonPose> Process(const Observation& observation) override {
     return tracker_->Process(observation);
   }
   void Reset() override { tracker_->Reset(); }
-
-  const SkeletonTracker& tracker() const { return *tracker_; }
+  const Skeleton& skeleton() const override { return tracker_->skeleton(); }
+  const PinholeCamera& camera() const override { return camera_; }
 
  private:
   std::unique_ptr<SkeletonTracker> tracker_;
+  PinholeCamera camera_;
 };
 
 }  // namespace vnect

@@ -19,7 +19,7 @@ struct PoseEstimate {
   bool from_detector = false;      // True when the person was (re)found by full-image search.
 };
 
-// One network behind one interface (DESIGN.md "Pose regressors"). An implementation owns the
+// One network behind one interface (docs/architecture.md). An implementation owns the
 // person localisation it needs (BlazePose's region tracking, VNect's box tracker), so it may use
 // state from the previous frame; Reset() forgets it. Thread-compatible, not thread-safe.
 class PoseRegressor {

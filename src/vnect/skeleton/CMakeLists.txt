@@ -3,5 +3,5 @@ vnect_module(skeleton
   PUBLIC_DEPS vnect_core vnect_geometry Eigen3::Eigen)
 
 vnect_test(skeleton_test
-  SOURCES skeleton_test.cc kinematics_test.cc skeleton_calibrator_test.cc
+  SOURCES skeleton_test.cc kinematics_test.cc skeleton_calibrator_test.cc humanoid_bones_test.cc
   DEPS vnect_skeleton vnect_geometry)

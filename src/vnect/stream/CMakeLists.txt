@@ -4,8 +4,8 @@ find_path(LIBLO_INCLUDE_DIR lo/lo.h REQUIRED)
 
 vnect_module(stream
   SOURCES vmc_sender.cc websocket_server.cc
-  PUBLIC_DEPS vnect_core vnect_skeleton
-  PRIVATE_DEPS vnect_io ${LIBLO_LIBRARY} Threads::Threads)
+  PUBLIC_DEPS vnect_core vnect_geometry vnect_skeleton
+  PRIVATE_DEPS ${LIBLO_LIBRARY} Threads::Threads)
 target_include_directories(vnect_stream SYSTEM PRIVATE ${LIBLO_INCLUDE_DIR})
 # websocketpp 0.8.2 (Debian 12) declares constructors as template-ids, which C++20 rejects; the
 # files that include it are compiled as C++17 (the later -std wins).

@@ -7,11 +7,10 @@
 
 #include <lo/lo.h>
 
+#include "vnect/geometry/output_frames.h"
+
 namespace vnect {
 namespace {
-
-// Camera space (mm, y down) to the VMC frame (m, y up, left-handed): p ↦ −p / 1000.
-Eigen::Vector3d CameraToVmcMetres(const Eigen::Vector3d& p_mm) { return -p_mm / 1000.0; }
 
 // Height of the hips above the floor at rest, mm: the floor lies an ankle height below the lower
 // ankle (Skeleton::HeightMm()'s definition).
@@ -66,22 +65,34 @@ StatusOr<VmcSenderOptions> ParseVmcAddress(const std::string& address) {
   return options;
 }
 
-VmcFrame ToVmcFrame(const SkeletonPose& pose, const Skeleton& skeleton) {
+VmcFrame ToVmcFrame(const SkeletonPose& pose, const Skeleton& skeleton,
+                    const FrameTransform& unity_from_camera) {
+  // The rest pose is in camera axes whatever frame the root is written in.
+  const FrameTransform unity_rest_from_skeleton_rest = UnityFromCamera();
   const double hip_height_m = RestHipHeightMm(skeleton) / 1000.0;
   VmcFrame frame;
   frame.hips_position_m = Eigen::Vector3d(0.0, hip_height_m, 0.0);
-  frame.root_position_m = CameraToVmcMetres(pose.root_mm) - frame.hips_position_m;
-  for (size_t b = 0; b < kVmcBones.size(); ++b) {
-    const Joint joint = kVmcBones[b].joint;
-    frame.bone_rotations[b] = pose.joint_rotations[joint].normalized();
-    frame.bone_positions_m[b] =
-        joint == kRootJoint ? frame.hips_position_m : CameraToVmcMetres(skeleton.rest_offset(joint));
+  frame.root_position_m = unity_from_camera.Point(pose.root_mm) / 1000.0 - frame.hips_position_m;
+  for (size_t b = 0; b < kHumanoidBones.size(); ++b) {
+    const Joint joint = kHumanoidBones[b].joint;
+    const Eigen::Matrix3d rotation = pose.joint_rotations[joint].normalized().toRotationMatrix();
+    if (joint == kRootJoint) {
+      // The root's rotation maps rest axes to camera axes: unity_from_camera · R · rest⁻¹.
+      frame.bone_rotations[b] = Eigen::Quaterniond(
+          unity_from_camera.linear() * rotation *
+          unity_rest_from_skeleton_rest.linear().transpose());
+      frame.bone_positions_m[b] = frame.hips_position_m;
+    } else {
+      frame.bone_rotations[b] =
+          Eigen::Quaterniond(unity_rest_from_skeleton_rest.Rotation(rotation));
+      frame.bone_positions_m[b] =
+          unity_rest_from_skeleton_rest.Direction(skeleton.rest_offset(joint)) / 1000.0;
+    }
   }
   return frame;
 }
 
-StatusOr<std::unique_ptr<VmcSender>> VmcSender::Create(const VmcSenderOptions& options,
-                                                       const Skeleton& skeleton) {
+StatusOr<std::unique_ptr<VmcSender>> VmcSender::Create(const VmcSenderOptions& options) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   // liblo resolves the host only when sending; resolve now so a typo fails before the capture.
   addrinfo hints{};
@@ -96,12 +107,13 @@ StatusOr<std::unique_ptr<VmcSender>> VmcSender::Create(const VmcSenderOptions& o
   if (address == nullptr) {
     return UnavailableError("cannot create an OSC address for " + options.host + ":" + port);
   }
-  return std::unique_ptr<VmcSender>(new VmcSender(address, skeleton));
+  return std::unique_ptr<VmcSender>(new VmcSender(address));
 }
 
 VmcSender::~VmcSender() { lo_address_free(static_cast<lo_address>(address_)); }
 
-void VmcSender::Send(const SkeletonPose& pose) {
+void VmcSender::Send(const SkeletonPose& pose, const Skeleton& skeleton,
+                     const FrameTransform& unity_from_camera) {
   lo_bundle bundle = lo_bundle_new(LO_TT_IMMEDIATE);
   const bool tracked = pose.state != TrackingState::kUntracked;
 
@@ -114,11 +126,11 @@ void VmcSender::Send(const SkeletonPose& pose) {
   lo_bundle_add_message(bundle, "/VMC/Ext/T", time);
 
   if (tracked) {
-    const VmcFrame frame = ToVmcFrame(pose, skeleton_);
+    const VmcFrame frame = ToVmcFrame(pose, skeleton, unity_from_camera);
     AddTransform(bundle, "/VMC/Ext/Root/Pos", "root", frame.root_position_m,
                  Eigen::Quaterniond::Identity());
-    for (size_t b = 0; b < kVmcBones.size(); ++b) {
-      const std::string name(kVmcBones[b].unity_name);
+    for (size_t b = 0; b < kHumanoidBones.size(); ++b) {
+      const std::string name(kHumanoidBones[b].unity_name);
       AddTransform(bundle, "/VMC/Ext/Bone/Pos", name.c_str(), frame.bone_positions_m[b],
                    frame.bone_rotations[b]);
     }

@@ -6,13 +6,15 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <random>
-#include <set>
 #include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "vnect/geometry/output_frames.h"
 #include "vnect/skeleton/kinematics.h"
 
 namespace vnect {
@@ -38,22 +40,13 @@ SkeletonPose RandomPose(const Skeleton& skeleton, std::mt19937& rng) {
   return pose;
 }
 
-TEST(VmcBones, NamesAndJointsAreUnique) {
-  std::set<std::string_view> names;
-  std::set<int> joints;
-  for (const VmcBone& bone : kVmcBones) {
-    EXPECT_TRUE(names.insert(bone.unity_name).second) << bone.unity_name;
-    EXPECT_TRUE(joints.insert(bone.joint).second) << bone.unity_name;
-  }
-}
-
 TEST(ToVmcFrame, RestPoseStandsOnTheFloorInFrontOfTheCamera) {
   const Skeleton skeleton = *Skeleton::Default(1700.0);
   SkeletonPose pose;
   pose.state = TrackingState::kTracked;
   for (auto& q : pose.joint_rotations) q.setIdentity();
   pose.root_mm = Eigen::Vector3d(0.0, 0.0, 3000.0);  // Pelvis at the camera's height, 3 m ahead.
-  const VmcFrame frame = ToVmcFrame(pose, skeleton);
+  const VmcFrame frame = ToVmcFrame(pose, skeleton, UnityFromCamera());
   // The hips of a 1.70 m person are roughly half its height above the floor.
   EXPECT_GT(frame.hips_position_m.y(), 0.75);
   EXPECT_LT(frame.hips_position_m.y(), 1.05);
@@ -64,36 +57,53 @@ TEST(ToVmcFrame, RestPoseStandsOnTheFloorInFrontOfTheCamera) {
   for (const auto& q : frame.bone_rotations) EXPECT_NEAR(q.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
 }
 
+// A skeleton unlike the default one, as calibration makes: longer forearms and shins, a shorter
+// spine. The VMC stream must carry these offsets, not the default proportions'.
+Skeleton CalibratedLikeSkeleton() {
+  std::array<Eigen::Vector3d, kNumJoints> offsets = Skeleton::Default(1750.0)->rest_offsets();
+  for (Joint j : {kRightWrist, kLeftWrist, kRightAnkle, kLeftAnkle}) offsets[j] *= 1.2;
+  offsets[kSpine] *= 0.8;
+  return *Skeleton::FromRestOffsets(offsets);
+}
+
 // A VMC receiver composes local transforms down Unity's bone hierarchy. Doing that with the
 // frame's local rotations and positions must land every driven joint where the fitted skeleton has
-// it, mapped into Unity's frame (p ↦ −p / 1000).
+// it, mapped by the frame's unity_from_camera: UnityFromCamera() (p ↦ −p), or any other transform
+// into Unity's axes (as a floor frame's will be).
 TEST(ToVmcFrame, UnityCompositionReproducesTheFittedJoints) {
-  const Skeleton skeleton = *Skeleton::Default(1750.0);
+  const Skeleton skeleton = CalibratedLikeSkeleton();
+  const FrameTransform unity_from_floor_like =
+      UnityFromCamera() *
+      FrameTransform(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 0.2, 0).normalized()).toRotationMatrix(),
+                     Eigen::Vector3d(100.0, -1500.0, 250.0));
   std::mt19937 rng(7);
-  for (int trial = 0; trial < 20; ++trial) {
-    const SkeletonPose pose = RandomPose(skeleton, rng);
-    const VmcFrame frame = ToVmcFrame(pose, skeleton);
+  for (const FrameTransform& unity_from_camera : {UnityFromCamera(), unity_from_floor_like}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const SkeletonPose pose = RandomPose(skeleton, rng);
+      const VmcFrame frame = ToVmcFrame(pose, skeleton, unity_from_camera);
 
-    std::array<int, kNumJoints> bone_of_joint;
-    bone_of_joint.fill(-1);
-    for (size_t b = 0; b < kVmcBones.size(); ++b) bone_of_joint[kVmcBones[b].joint] = b;
+      std::array<int, kNumJoints> bone_of_joint;
+      bone_of_joint.fill(-1);
+      for (size_t b = 0; b < kHumanoidBones.size(); ++b) bone_of_joint[kHumanoidBones[b].joint] = b;
 
-    std::array<Eigen::Quaterniond, kNumJoints> world_rotation;
-    std::array<Eigen::Vector3d, kNumJoints> world_position_m;
-    for (Joint j : kJointsParentFirst) {
-      const int b = bone_of_joint[j];
-      if (b < 0) continue;  // Not driven over VMC; none of the driven joints hangs below one.
-      if (j == kRootJoint) {
-        world_rotation[j] = frame.bone_rotations[b];  // Root/Pos rotation is identity.
-        world_position_m[j] = frame.root_position_m + frame.hips_position_m;
-      } else {
-        const int parent = kJointParent[j];
-        ASSERT_GE(bone_of_joint[parent], 0) << kJointName[j];
-        world_rotation[j] = world_rotation[parent] * frame.bone_rotations[b];
-        world_position_m[j] = world_position_m[parent] + world_rotation[parent] * frame.bone_positions_m[b];
+      std::array<Eigen::Quaterniond, kNumJoints> world_rotation;
+      std::array<Eigen::Vector3d, kNumJoints> world_position_m;
+      for (Joint j : kJointsParentFirst) {
+        const int b = bone_of_joint[j];
+        if (b < 0) continue;  // Not driven over VMC; no driven joint hangs below one.
+        if (j == kRootJoint) {
+          world_rotation[j] = frame.bone_rotations[b];  // Root/Pos rotation is identity.
+          world_position_m[j] = frame.root_position_m + frame.hips_position_m;
+        } else {
+          const int parent = kJointParent[j];
+          world_rotation[j] = world_rotation[parent] * frame.bone_rotations[b];
+          world_position_m[j] =
+              world_position_m[parent] + world_rotation[parent] * frame.bone_positions_m[b];
+          EXPECT_NEAR(frame.bone_positions_m[b].norm() * 1000.0, skeleton.bone_length_mm(j), 1e-9);
+        }
+        const Eigen::Vector3d expected_m = unity_from_camera.Point(pose.joints_3d_global_mm[j]) / 1000.0;
+        EXPECT_LT((world_position_m[j] - expected_m).norm(), 1e-9) << kJointName[j];
       }
-      EXPECT_LT((world_position_m[j] - (-pose.joints_3d_global_mm[j] / 1000.0)).norm(), 1e-9)
-          << kJointName[j];
     }
   }
 }
@@ -116,8 +126,7 @@ TEST(ParseVmcAddress, AcceptsPortOrHostAndPort) {
 TEST(VmcSenderOptions, RejectsBadPortsAndHosts) {
   EXPECT_FALSE((VmcSenderOptions{.host = "127.0.0.1", .port = 0}).Validate().ok());
   EXPECT_FALSE((VmcSenderOptions{.host = "", .port = 39539}).Validate().ok());
-  const Skeleton skeleton = *Skeleton::Default();
-  EXPECT_FALSE(VmcSender::Create({.host = "no-such-host.invalid", .port = 39539}, skeleton).ok());
+  EXPECT_FALSE(VmcSender::Create({.host = "no-such-host.invalid", .port = 39539}).ok());
 }
 
 int FreeUdpPort() {
@@ -132,49 +141,57 @@ int FreeUdpPort() {
   return ntohs(address.sin_port);
 }
 
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 // liblo's own `oscdump` (Debian liblo-tools) is the receiver: what it prints is what any OSC
 // implementation would decode from our packets.
-TEST(VmcSender, OscdumpReceivesRootAndEveryBone) {
+TEST(VmcSender, OscdumpReceivesRootAndEveryBoneOfTheGivenSkeleton) {
   const int port = FreeUdpPort();
   const std::string dump_path = std::string(::testing::TempDir()) + "/oscdump.txt";
-  const std::string command = "timeout 5 oscdump -L " + std::to_string(port) + " > " + dump_path + " 2>&1 &";
+  const std::string pid_path = dump_path + ".pid";
+  const std::string command = "timeout 5 oscdump -L " + std::to_string(port) + " > " + dump_path +
+                              " 2>&1 & echo $! > " + pid_path;
   ASSERT_EQ(std::system(command.c_str()), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
 
-  const Skeleton skeleton = *Skeleton::Default();
-  auto sender = VmcSender::Create({.host = "127.0.0.1", .port = port}, skeleton);
+  const Skeleton skeleton = CalibratedLikeSkeleton();
+  auto sender = VmcSender::Create({.host = "127.0.0.1", .port = port});
   ASSERT_TRUE(sender.ok()) << sender.status().ToString();
   std::mt19937 rng(3);
   const SkeletonPose pose = RandomPose(skeleton, rng);
   for (int i = 0; i < 3; ++i) {
-    (*sender)->Send(pose);
+    (*sender)->Send(pose, skeleton, UnityFromCamera());
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   SkeletonPose lost;
   lost.state = TrackingState::kUntracked;
-  (*sender)->Send(lost);
+  (*sender)->Send(lost, skeleton, UnityFromCamera());
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const std::string stop = "pkill -f 'oscdump -L " + std::to_string(port) + "'";
-  std::system(stop.c_str());
+  std::system(("kill " + ReadFile(pid_path)).c_str());
   EXPECT_EQ((*sender)->frames_sent(), 4);
 
-  FILE* file = std::fopen(dump_path.c_str(), "r");
-  ASSERT_NE(file, nullptr);
-  std::string dump;
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) dump.append(buffer, n);
-  std::fclose(file);
-
+  const std::string dump = ReadFile(dump_path);
   EXPECT_NE(dump.find("/VMC/Ext/OK i 1"), std::string::npos) << dump;
   EXPECT_NE(dump.find("/VMC/Ext/OK i 0"), std::string::npos) << dump;
   EXPECT_NE(dump.find("/VMC/Ext/Root/Pos sfffffff \"root\""), std::string::npos) << dump;
-  for (const VmcBone& bone : kVmcBones) {
-    const std::string line = "/VMC/Ext/Bone/Pos sfffffff \"" + std::string(bone.unity_name) + "\"";
-    EXPECT_NE(dump.find(line), std::string::npos) << line;
+  // Every bone, with its local position as oscdump prints it: the given skeleton's rest offset in
+  // Unity's axes, m (the Hips carry the hip height instead).
+  const VmcFrame frame = ToVmcFrame(pose, skeleton, UnityFromCamera());
+  for (size_t b = 0; b < kHumanoidBones.size(); ++b) {
+    const Eigen::Vector3d& p = frame.bone_positions_m[b];
+    char line[160];
+    std::snprintf(line, sizeof(line), "/VMC/Ext/Bone/Pos sfffffff \"%s\" %f %f %f",
+                  std::string(kHumanoidBones[b].unity_name).c_str(), static_cast<float>(p.x()),
+                  static_cast<float>(p.y()), static_cast<float>(p.z()));
+    EXPECT_NE(dump.find(line), std::string::npos) << line << "\n" << dump;
+    if (kHumanoidBones[b].joint != kRootJoint) {
+      EXPECT_LT((p * 1000.0 + skeleton.rest_offset(kHumanoidBones[b].joint)).norm(), 1e-9);
+    }
   }
   // The root's z (metres, Unity frame) as oscdump prints it: −3.2 m for a pelvis 3200 mm ahead.
-  const VmcFrame frame = ToVmcFrame(pose, skeleton);
   char expected_z[32];
   std::snprintf(expected_z, sizeof(expected_z), "%f", static_cast<float>(frame.root_position_m.z()));
   EXPECT_NE(dump.find(expected_z), std::string::npos) << expected_z << "\n" << dump;

@@ -8,8 +8,6 @@
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
-#include "vnect/io/pose_jsonl.h"
-
 namespace vnect {
 
 using Endpoint = websocketpp::server<websocketpp::config::asio>;
@@ -58,8 +56,10 @@ class WebSocketServer::Impl {
     if (io_thread_.joinable()) io_thread_.join();
   }
 
-  void Broadcast(const std::string& text) {
+  void Broadcast(const std::function<std::string()>& make_text) {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (clients_.empty()) return;
+    const std::string text = make_text();
     for (const auto& hdl : clients_) {
       websocketpp::lib::error_code ec;
       endpoint_.send(hdl, text, websocketpp::frame::opcode::text, ec);
@@ -102,8 +102,8 @@ StatusOr<std::unique_ptr<WebSocketServer>> WebSocketServer::Create(
 WebSocketServer::WebSocketServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 WebSocketServer::~WebSocketServer() = default;
 
-void WebSocketServer::Broadcast(const SkeletonPose& pose) {
-  impl_->Broadcast(PoseToJson(pose).dump());
+void WebSocketServer::Broadcast(const std::function<std::string()>& make_text) {
+  impl_->Broadcast(make_text);
 }
 
 int WebSocketServer::port() const { return impl_->port(); }

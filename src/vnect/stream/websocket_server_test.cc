@@ -10,6 +10,8 @@
 #include <websocketpp/client.hpp>
 #include <websocketpp/config/asio_no_tls_client.hpp>
 
+#include "vnect/io/pose_jsonl.h"
+
 namespace vnect {
 namespace {
 
@@ -62,10 +64,24 @@ class CollectingClient {
   std::vector<std::string> messages_;
 };
 
-TEST(WebSocketServer, BroadcastsPoseLinesToConnectedClients) {
+TEST(WebSocketServer, BroadcastsPoseLinesToConnectedClientsSerialisingOnlyForThem) {
   auto server = WebSocketServer::Create({.host = "127.0.0.1", .port = 0});
   ASSERT_TRUE(server.ok()) << server.status().ToString();
   ASSERT_GT((*server)->port(), 0);
+
+  SkeletonPose pose;
+  pose.state = TrackingState::kTracked;
+  pose.frame = 40;
+  pose.root_mm = Eigen::Vector3d(10, 20, 3000);
+  for (auto& q : pose.joint_rotations) q.setIdentity();
+  int serialised = 0;
+  auto pose_line = [&] {
+    ++serialised;
+    return PoseToJson(pose).dump();
+  };
+  // Nobody is connected: the frame is not even serialised.
+  (*server)->Broadcast(pose_line);
+  EXPECT_EQ(serialised, 0);
 
   CollectingClient client((*server)->port());
   ASSERT_TRUE(client.WaitOpen());
@@ -75,16 +91,13 @@ TEST(WebSocketServer, BroadcastsPoseLinesToConnectedClients) {
   }
   ASSERT_EQ((*server)->client_count(), 1);
 
-  SkeletonPose pose;
-  pose.state = TrackingState::kTracked;
   pose.frame = 41;
   pose.timestamp_us = 1'640'000;
-  pose.root_mm = Eigen::Vector3d(10, 20, 3000);
-  for (auto& q : pose.joint_rotations) q.setIdentity();
-  (*server)->Broadcast(pose);
+  (*server)->Broadcast(pose_line);
   pose.frame = 42;
   pose.timestamp_us = 1'680'000;
-  (*server)->Broadcast(pose);
+  (*server)->Broadcast(pose_line);
+  EXPECT_EQ(serialised, 2);
 
   const std::vector<std::string> messages = client.WaitMessages(2);
   ASSERT_EQ(messages.size(), 2u);

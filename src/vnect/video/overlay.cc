@@ -102,18 +102,18 @@ Status OverlayOptions::Validate() const {
   return OkStatus();
 }
 
-cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose,
-                    const std::optional<cv::Matx33d>& camera_matrix, const OverlayOptions& options) {
+cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeCamera* camera,
+                    const OverlayOptions& options) {
   cv::Mat image = bgr.clone();
   const int thickness = std::max(1, image.rows / 270);
   const bool tracked = pose.state != TrackingState::kUntracked;
 
-  if (tracked && camera_matrix) {
-    // The fitted skeleton P^G projected through the pinhole camera, dim and thick, under the CNN's.
-    const cv::Matx33d& k = *camera_matrix;
+  if (tracked && camera != nullptr) {
+    // The fitted skeleton P^G projected through the camera, dim and thick, under the CNN's. The
+    // keypoints are where the lens put the joints, so the projection goes through its distortion.
     auto project = [&](int j) {
-      const Eigen::Vector3d& p = pose.joints_3d_global_mm[j];
-      return cv::Point2d(k(0, 0) * p.x() / p.z() + k(0, 2), k(1, 1) * p.y() / p.z() + k(1, 2));
+      const Eigen::Vector2d px = camera->ProjectDistorted(pose.joints_3d_global_mm[j]);
+      return cv::Point2d(px.x(), px.y());
     };
     auto in_front = [&](int j) { return pose.joints_3d_global_mm[j].z() > 1.0; };
     DrawSkeleton(image, project, in_front, thickness * 2 + 1, 0.55);

@@ -1,11 +1,10 @@
 #pragma once
 
-#include <optional>
-
 #include <opencv2/core.hpp>
 
 #include "vnect/core/pose.h"
 #include "vnect/core/status.h"
+#include "vnect/geometry/camera.h"
 
 namespace vnect {
 
@@ -24,10 +23,11 @@ struct OverlayOptions {
 };
 
 // Draws a frame's result onto a copy of `bgr`: the 2D keypoints' skeleton (the CNN's K_t), the
-// fitted skeleton's projection when `camera_matrix` (3×3 intrinsics) is given, a small view of
-// the fitted 3D skeleton, and a line with the frame index and tracking state. Untracked frames
-// get only the status line. Right-side bones are drawn red, left-side blue, the spine green.
-cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose,
-                    const std::optional<cv::Matx33d>& camera_matrix, const OverlayOptions& options);
+// fitted skeleton's projection when `camera` is given (through its lens distortion, as the image
+// was taken: PinholeCamera::ProjectDistorted), a small view of the fitted 3D skeleton, and a line
+// with the frame index and tracking state. Untracked frames get only the status line. Right-side
+// bones are drawn red, left-side blue, the spine green.
+cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeCamera* camera,
+                    const OverlayOptions& options);
 
 }  // namespace vnect

@@ -55,7 +55,7 @@ struct BlazePoseResult {
   std::optional<NormalizedRect> next_roi;  // Region for the next frame (tracking mode).
 };
 
-// MediaPipe's BlazePose GHUM pipeline on the project's inference engine (DESIGN.md, issue 3):
+// MediaPipe's BlazePose GHUM pipeline on the project's inference engine (docs/blazepose.md):
 // pose detector on a letterboxed whole image → rotated square region → landmark network →
 // 33 landmarks with heatmap refinement, world landmarks; in tracking mode the next frame's region
 // comes from the auxiliary landmarks. Thread-compatible.

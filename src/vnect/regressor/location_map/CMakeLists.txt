@@ -1,18 +1,9 @@
 # VNect location-map networks (paper §4.1): Caffe and ONNX through OpenCV's dnn, TFLite through
-# the project's engine (vnect_infer) where this build has it.
-set(location_map_sources
-  model_description.cc location_map_network.cc opencv_network.cc heatmap_readout.cc
-  location_map_regressor.cc)
-set(location_map_deps vnect_regressor vnect_tracking opencv_core opencv_imgproc opencv_dnn)
-if(TARGET vnect_infer)
-  list(APPEND location_map_sources tflite_network.cc)
-  list(APPEND location_map_deps vnect_infer)
-else()
-  list(APPEND location_map_sources tflite_network_unavailable.cc)
-endif()
+# the project's engine (vnect_infer).
 vnect_module(location_map
-  SOURCES ${location_map_sources}
-  PUBLIC_DEPS ${location_map_deps}
+  SOURCES model_description.cc location_map_network.cc opencv_network.cc heatmap_readout.cc
+          location_map_regressor.cc tflite_network.cc
+  PUBLIC_DEPS vnect_regressor vnect_tracking vnect_infer opencv_core opencv_imgproc opencv_dnn
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # Test and benchmark networks are generated at build time with Debian's python3-onnx (the
@@ -49,7 +40,7 @@ vnect_test(location_map_test
   SOURCES model_description_test.cc heatmap_readout_test.cc location_map_network_test.cc
           location_map_regressor_test.cc moving_target_test.cc testing/blob_frames.cc testing/bvh_clip.cc
   DEPS vnect_location_map opencv_imgcodecs nlohmann_json::nlohmann_json)
-if(TARGET location_map_test AND TARGET vnect_infer_testing)
+if(TARGET location_map_test)
   target_sources(location_map_test PRIVATE tflite_network_test.cc)
   target_link_libraries(location_map_test PRIVATE vnect_infer_testing)
 endif()

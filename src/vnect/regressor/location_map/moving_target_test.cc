@@ -62,7 +62,7 @@ TEST(MovingTarget, TrackerFollowsAWalkingMocapPersonAndTheReadoutMatchesTheClip)
                               std::min(first[index[kLeftToe]].y(), first[index[kRightToe]].y());
   const double mm_per_unit = 1700.0 / height_units;
 
-  // Camera: 960×540, vertical FOV 54° (DESIGN.md's default), 1 m above the floor, looking
+  // Camera: 960×540, vertical FOV 54° (paper §4.2's default), 1 m above the floor, looking
   // horizontally at the walk's midpoint, 30° off its perpendicular so the legs stay apart.
   const cv::Size frame_size(960, 540);
   const double f = 0.5 * frame_size.height / std::tan(27.0 * M_PI / 180.0);

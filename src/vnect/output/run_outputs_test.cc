@@ -1,4 +1,4 @@
-#include "vnect/pipeline/run_outputs.h"
+#include "vnect/output/run_outputs.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "vnect/core/testing/temp_dir.h"
+#include "vnect/io/bvh_reader.h"
 #include "vnect/io/pose_jsonl.h"
 #include "vnect/video/frame_source.h"
 
@@ -16,13 +17,17 @@ namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) { return testing::FreshTempDir("outputs_test", name); }
 
-const cv::Matx33d kCamera(500, 0, 80, 0, 500, 60, 0, 0, 1);
+const StreamInfo kStream{.fps = 25.0, .frame_size = cv::Size(160, 120)};
 
-FrameResult ResultAt(int64_t index, bool tracked) {
+FrameResult ResultAt(int64_t index, bool tracked,
+                     std::shared_ptr<const Skeleton> skeleton =
+                         std::make_shared<const Skeleton>(*Skeleton::Default())) {
   FrameResult result;
   result.frame.index = index;
   result.frame.timestamp_us = index * 40000;
   result.frame.bgr = cv::Mat(120, 160, CV_8UC3, cv::Scalar(255, 255, 255));
+  result.skeleton = std::move(skeleton);
+  result.camera = std::make_shared<const PinholeCamera>(500, 500, 80, 60, 160, 120);
   result.pose.frame = index;
   result.pose.timestamp_us = index * 40000;
   result.pose.state = tracked ? TrackingState::kTracked : TrackingState::kUntracked;
@@ -38,17 +43,22 @@ FrameResult ResultAt(int64_t index, bool tracked) {
   return result;
 }
 
-TEST(RunOutputs, WritesEveryFrameToEachOutputOnFinish) {
+TEST(OpenRunOutputs, WritesEveryFrameToEachOutputOnFinish) {
   fs::path dir = TempDir("all");
   RunOutputsOptions options;
   options.json_path = (dir / "poses.jsonl").string();
+  options.bvh_path = (dir / "motion.bvh").string();
   options.overlay_path = (dir / "overlay.mp4").string();
-  auto outputs = RunOutputs::Open(options, 25.0, cv::Size(160, 120), kCamera);
+  auto outputs = OpenRunOutputs(options, kStream);
   ASSERT_TRUE(outputs.ok()) << outputs.status().ToString();
   for (int i = 0; i < 6; ++i) ASSERT_TRUE((*outputs)->Write(ResultAt(i, i != 3)).ok());
   EXPECT_FALSE(fs::exists(options.json_path));
+  EXPECT_FALSE(fs::exists(options.bvh_path));
   EXPECT_FALSE(fs::exists(options.overlay_path));
+  EXPECT_TRUE((*outputs)->files().empty());
   ASSERT_TRUE((*outputs)->Finish().ok());
+  EXPECT_EQ((*outputs)->files(),
+            (std::vector<std::string>{options.json_path, options.bvh_path, options.overlay_path}));
 
   auto poses = ReadPoses(options.json_path);
   ASSERT_TRUE(poses.ok()) << poses.status().ToString();
@@ -57,42 +67,69 @@ TEST(RunOutputs, WritesEveryFrameToEachOutputOnFinish) {
   EXPECT_EQ((*poses)[4].state, TrackingState::kTracked);
   EXPECT_NEAR((*poses)[4].joints_3d_global_mm[20].z(), 4000.0, 1e-6);
 
+  auto bvh = ReadBvh(options.bvh_path);
+  ASSERT_TRUE(bvh.ok()) << bvh.status().ToString();
+  EXPECT_EQ(bvh->num_frames(), 6);
+  EXPECT_NEAR(bvh->frame_time_s, 0.04, 1e-9);
+
   auto video = OpenFrameSource(options.overlay_path, {});
   ASSERT_TRUE(video.ok()) << video.status().ToString();
   EXPECT_EQ((*video)->frame_size(), cv::Size(160, 120));
 }
 
-TEST(RunOutputs, UnwritablePathFailsAtOpenAndLeavesNothing) {
+// The BVH's rest pose is the skeleton the frames carry, as it ended (calibration replaced it).
+TEST(OpenRunOutputs, BvhTakesTheSkeletonFromTheFrames) {
+  fs::path dir = TempDir("skeleton");
+  RunOutputsOptions options;
+  options.bvh_path = (dir / "motion.bvh").string();
+  auto outputs = OpenRunOutputs(options, kStream);
+  ASSERT_TRUE(outputs.ok()) << outputs.status().ToString();
+  auto provisional = std::make_shared<const Skeleton>(*Skeleton::Default(1600.0));
+  auto calibrated = std::make_shared<const Skeleton>(*Skeleton::Default(1850.0));
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE((*outputs)->Write(ResultAt(i, true, i < 2 ? provisional : calibrated)).ok());
+  }
+  ASSERT_TRUE((*outputs)->Finish().ok());
+  auto bvh = ReadBvh(options.bvh_path);
+  ASSERT_TRUE(bvh.ok()) << bvh.status().ToString();
+  const int elbow = bvh->FindJoint("r_elbow");
+  ASSERT_GE(elbow, 0);
+  EXPECT_NEAR(bvh->joints[elbow].offset.norm(), 0.1 * calibrated->bone_length_mm(kRightElbow), 1e-5);
+}
+
+TEST(OpenRunOutputs, UnwritablePathFailsAtOpenAndLeavesNothing) {
   RunOutputsOptions options;
   options.json_path = "/no/such/folder/poses.jsonl";
-  auto outputs = RunOutputs::Open(options, 25.0, cv::Size(160, 120), kCamera);
+  auto outputs = OpenRunOutputs(options, kStream);
   ASSERT_FALSE(outputs.ok());
   EXPECT_NE(outputs.status().message().find("/no/such/folder"), std::string::npos);
 
   fs::path dir = TempDir("folder");
   options.json_path = dir.string();
-  EXPECT_FALSE(RunOutputs::Open(options, 25.0, cv::Size(160, 120), kCamera).ok());
+  EXPECT_FALSE(OpenRunOutputs(options, kStream).ok());
 
   options.json_path = (dir / "poses.jsonl").string();
+  options.bvh_path = (dir / "motion.bvh").string();
   options.overlay_path = "/no/such/folder/out.mp4";
-  EXPECT_FALSE(RunOutputs::Open(options, 25.0, cv::Size(160, 120), kCamera).ok());
-  EXPECT_TRUE(fs::is_empty(dir)) << "the JSON temporary of the failed open is gone";
+  EXPECT_FALSE(OpenRunOutputs(options, kStream).ok());
+  EXPECT_TRUE(fs::is_empty(dir)) << "the temporaries of the failed open are gone";
 }
 
-TEST(RunOutputs, AbandonedRunLeavesNoFiles) {
+TEST(OpenRunOutputs, AbandonedRunLeavesNoFiles) {
   fs::path dir = TempDir("abandoned");
   RunOutputsOptions options;
   options.json_path = (dir / "poses.jsonl").string();
+  options.bvh_path = (dir / "motion.bvh").string();
   options.overlay_path = (dir / "overlay.mp4").string();
   {
-    auto outputs = RunOutputs::Open(options, 25.0, cv::Size(160, 120), kCamera);
+    auto outputs = OpenRunOutputs(options, kStream);
     ASSERT_TRUE(outputs.ok());
     ASSERT_TRUE((*outputs)->Write(ResultAt(0, true)).ok());
   }
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
-TEST(RunOutputs, DisplayWithoutAGraphicalSessionFailsClearly) {
+TEST(OpenRunOutputs, DisplayWithoutAGraphicalSessionFailsClearly) {
   const char* display = std::getenv("DISPLAY");
   std::string saved = display ? display : "";
   unsetenv("DISPLAY");
@@ -101,7 +138,7 @@ TEST(RunOutputs, DisplayWithoutAGraphicalSessionFailsClearly) {
   unsetenv("WAYLAND_DISPLAY");
   RunOutputsOptions options;
   options.display = true;
-  auto outputs = RunOutputs::Open(options, 25.0, cv::Size(160, 120), kCamera);
+  auto outputs = OpenRunOutputs(options, kStream);
   ASSERT_FALSE(outputs.ok());
   EXPECT_EQ(outputs.status().code(), StatusCode::kFailedPrecondition);
   EXPECT_NE(outputs.status().message().find("DISPLAY"), std::string::npos);

@@ -1,0 +1,28 @@
+#include "vnect/output/jsonl_sink.h"
+
+#include "vnect/io/pose_jsonl.h"
+
+namespace vnect {
+
+StatusOr<std::unique_ptr<JsonlSink>> JsonlSink::Open(const std::string& path) {
+  VNECT_ASSIGN_OR_RETURN(AtomicOutputFile file, AtomicOutputFile::Open(path));
+  return std::unique_ptr<JsonlSink>(new JsonlSink(std::move(file)));
+}
+
+Status JsonlSink::Write(const FrameResult& result) {
+  WritePoseLine(result.pose, file_.stream());
+  return OkStatus();
+}
+
+Status JsonlSink::Finish() {
+  VNECT_RETURN_IF_ERROR(file_.Commit().WithContext("--json"));
+  committed_ = true;
+  return OkStatus();
+}
+
+std::vector<std::string> JsonlSink::files() const {
+  if (!committed_) return {};
+  return {file_.path()};
+}
+
+}  // namespace vnect

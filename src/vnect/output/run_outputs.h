@@ -1,0 +1,46 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "vnect/core/status.h"
+#include "vnect/output/frame_sink.h"
+#include "vnect/output/sink_list.h"
+#include "vnect/stream/vmc_sender.h"
+#include "vnect/stream/websocket_server.h"
+#include "vnect/video/overlay.h"
+
+namespace vnect {
+
+// The outputs of `vnect run` (docs/run.md, "Outputs"); any combination.
+struct RunOutputsOptions {
+  // Pose lines (docs/data_formats.md), one per frame; empty = none.
+  std::string json_path;
+  // The skeleton's motion as BVH; empty = none.
+  std::string bvh_path;
+  // Overlay video (.mp4/.mov/.mkv/.avi): the frame with the 2D skeleton and a 3D view; empty = none.
+  std::string overlay_path;
+  // Show the overlay in a window (needs a display).
+  bool display = false;
+  // Window title for `display`.
+  std::string window_title = "vnect";
+  OverlayOptions overlay;
+  // Stream every pose to a VMC receiver (OSC over UDP); unset = none.
+  std::optional<VmcSenderOptions> vmc;
+  // Serve every pose line to WebSocket clients; unset = none.
+  std::optional<WebSocketServerOptions> websocket;
+
+  Status Validate() const;
+  bool HasOutput() const {
+    return !json_path.empty() || !bvh_path.empty() || !overlay_path.empty() || display ||
+           vmc.has_value() || websocket.has_value();
+  }
+};
+
+// Opens every output `options` asks for as one SinkList: files as temporaries, the window's display
+// checked, sockets bound; the first that fails is returned and nothing is left behind.
+StatusOr<std::unique_ptr<SinkList>> OpenRunOutputs(const RunOutputsOptions& options,
+                                                   const StreamInfo& stream);
+
+}  // namespace vnect

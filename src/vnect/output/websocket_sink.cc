@@ -1,0 +1,18 @@
+#include "vnect/output/websocket_sink.h"
+
+#include "vnect/io/pose_jsonl.h"
+
+namespace vnect {
+
+StatusOr<std::unique_ptr<WebSocketSink>> WebSocketSink::Open(
+    const WebSocketServerOptions& options) {
+  VNECT_ASSIGN_OR_RETURN(std::unique_ptr<WebSocketServer> server, WebSocketServer::Create(options));
+  return std::unique_ptr<WebSocketSink>(new WebSocketSink(std::move(server)));
+}
+
+Status WebSocketSink::Write(const FrameResult& result) {
+  server_->Broadcast([&] { return PoseToJson(result.pose).dump(); });
+  return OkStatus();
+}
+
+}  // namespace vnect
