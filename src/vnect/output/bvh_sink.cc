@@ -16,7 +16,9 @@ StatusOr<std::unique_ptr<BvhSink>> BvhSink::Open(const std::string& path,
 Status BvhSink::Write(const FrameResult& result) {
   CHECK(result.skeleton != nullptr) << "a frame result without its skeleton";
   skeleton_ = result.skeleton;
-  return writer_->WriteFrame(result.pose, BvhFromCamera()).WithContext("--bvh " + writer_->path());
+  Status status = writer_->WriteFrame(result.pose, BvhFromCamera());
+  if (!status.ok()) return status.WithContext("--bvh " + writer_->path());
+  return OkStatus();
 }
 
 Status BvhSink::Finish() {
