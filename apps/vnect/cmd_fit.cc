@@ -9,6 +9,7 @@
 #include "command_registry.h"
 #include "vnect/fitting/raw_baseline.h"
 #include "vnect/fitting/skeleton_tracker.h"
+#include "vnect/geometry/floor_frame.h"
 #include "vnect/io/atomic_output_file.h"
 #include "vnect/io/bvh_writer.h"
 #include "vnect/io/observation_jsonl.h"
@@ -74,6 +75,17 @@ int RunFit(int argc, char** argv) {
   app.add_flag("--raw", raw,
                "write the raw per-frame baseline instead: observed 3D joints at the least-squares "
                "root, no filtering or fitting");
+  std::string bvh_frame = "world";
+  app.add_option("--bvh-frame", bvh_frame,
+                 "world: the BVH stands on the estimated floor (Y up); camera: in the camera's frame")
+      ->check(CLI::IsMember({"world", "camera"}));
+  std::optional<double> camera_height_mm, camera_pitch_deg;
+  auto* height_of_camera = app.add_option(
+      "--camera-height-mm", camera_height_mm,
+      "the camera's height above the floor, mm (with --camera-pitch-deg: a known floor)");
+  app.add_option("--camera-pitch-deg", camera_pitch_deg, "the camera's downward pitch, degrees")
+      ->needs(height_of_camera);
+  height_of_camera->needs("--camera-pitch-deg");
   app.add_flag("--no-grounding", no_grounding,
                "no floor, foot contacts or foot locking: the filtered fit as it is");
   CLI11_PARSE(app, argc, argv);
@@ -82,6 +94,12 @@ int RunFit(int argc, char** argv) {
   }
 
   // Everything is read and checked before any output is created.
+  std::optional<GroundPlane> given_floor;
+  if (camera_height_mm.has_value()) {
+    auto floor = ToePlaneFromCameraPose(*camera_height_mm, *camera_pitch_deg);
+    if (!floor.ok()) return Fail(floor.status().WithContext("--camera-height-mm/--camera-pitch-deg"));
+    given_floor = *floor;
+  }
   StatusOr<std::vector<Observation>> observations = ReadObservations(observations_path);
   if (!observations.ok()) return Fail(observations.status());
   if (observations->empty()) {
@@ -126,6 +144,7 @@ int RunFit(int argc, char** argv) {
     options.person_height_mm = person_height_mm;
     options.calibration_keeps_observed_scale = height_option->count() == 0;
     options.grounding.enabled = !no_grounding;
+    options.grounding.given_floor = given_floor;
     auto tracker = SkeletonTracker::Create(options);
     if (!tracker.ok()) return Fail(tracker.status());
     if (calibration_frames > 0) {
@@ -158,6 +177,7 @@ int RunFit(int argc, char** argv) {
     bvh.emplace(*std::move(opened));
     BvhWriterOptions bvh_options;
     bvh_options.frame_time_s = MedianFrameTimeS(*observations);
+    bvh_options.floor_frame = bvh_frame == "world";
     Status status = WriteBvh(*skeleton, poses, bvh_options, bvh->stream());
     if (!status.ok()) return Fail(status.WithContext(bvh_path));
   }

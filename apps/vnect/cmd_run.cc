@@ -94,6 +94,15 @@ int RunRun(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--json", options.outputs.json_path, "write pose lines (JSON Lines) here");
   app.add_option("--bvh", options.outputs.bvh_path, "write the skeleton's motion as BVH here");
+  std::string bvh_frame = "world";
+  app.add_option("--bvh-frame", bvh_frame,
+                 "world: the BVH stands on the estimated floor (Y up); camera: in the camera's frame")
+      ->check(CLI::IsMember({"world", "camera"}))
+      ->capture_default_str();
+  app.add_option("--camera-height-mm", options.camera_height_mm,
+                 "the camera's height above the floor, mm (with --camera-pitch-deg: a known floor)");
+  app.add_option("--camera-pitch-deg", options.camera_pitch_deg,
+                 "the camera's downward pitch, degrees (0 = level)");
   app.add_option("--overlay", options.outputs.overlay_path,
                  "write a video with the 2D skeleton and a 3D view here (.mp4, .avi, .mkv)");
   app.add_flag("--display", options.outputs.display, "show the overlay live in a window");
@@ -131,6 +140,7 @@ int RunRun(int argc, char** argv) {
     return app.exit(e);
   }
 
+  options.outputs.bvh_floor_frame = bvh_frame == "world";
   auto parsed_smoothing = ParseSmoothing(smoothing);
   if (!parsed_smoothing.ok()) {
     std::fprintf(stderr, "vnect run: %s\n", parsed_smoothing.status().ToString().c_str());

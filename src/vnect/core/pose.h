@@ -40,6 +40,9 @@ struct SkeletonPose {
   // P^G in the floor frame once the floor is known (geometry/floor_frame.h: Y up, origin on the
   // floor under the first tracked pelvis, X toward the camera's right), mm.
   std::optional<Joints3D> joints_3d_world_mm;
+  // The floor frame from camera space, when joints_3d_world_mm is set (what BVH and VMC sinks
+  // write in by default). Not in the pose line: joints_3d_world is.
+  std::optional<Eigen::Isometry3d> world_from_camera;
   // Filled by `vnect run`, absent for `vnect fit`.
   std::optional<Keypoints2D> keypoints_2d;
   std::optional<BoundingBox> box;

@@ -120,6 +120,7 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   Joints3D world;
   for (int j = 0; j < kNumJoints; ++j) world[j] = floor_from_camera * out.joints_3d_global_mm[j];
   out.joints_3d_world_mm = world;
+  out.world_from_camera = floor_from_camera;
   return out;
 }
 

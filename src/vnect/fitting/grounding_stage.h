@@ -6,6 +6,7 @@
 #include <optional>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "vnect/core/ground.h"
 #include "vnect/core/status.h"
@@ -66,6 +67,7 @@ struct GroundedPose {
   FootContacts contacts{};
   // P^G in the floor frame (geometry/floor_frame.h), once the floor is estimated or given.
   std::optional<Joints3D> joints_3d_world_mm;
+  std::optional<Eigen::Isometry3d> world_from_camera;
 };
 
 // Grounds the filtered pose (issue 13): estimates the floor from the feet (GroundPlaneEstimator)

@@ -235,6 +235,7 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
     pose.ground = grounded.ground;
     pose.contacts = grounded.contacts;
     pose.joints_3d_world_mm = grounded.joints_3d_world_mm;
+    pose.world_from_camera = grounded.world_from_camera;
   }
   pose.state = TrackingState::kTracked;
   pose.joints_3d_global_mm = ForwardKinematics(skeleton_, rotations, root);

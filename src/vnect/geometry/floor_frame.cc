@@ -44,6 +44,17 @@ StatusOr<GroundPlane> GroundFromCameraPose(double camera_height_mm, double pitch
   return floor;
 }
 
+StatusOr<GroundPlane> ToePlaneFromCameraPose(double camera_height_mm, double pitch_deg) {
+  VNECT_ASSIGN_OR_RETURN(GroundPlane floor, GroundFromCameraPose(camera_height_mm, pitch_deg));
+  if (!(camera_height_mm > kToeJointHeightMm)) {
+    return InvalidArgumentError("camera height must be above a standing person's toes (" +
+                                std::to_string(kToeJointHeightMm) + " mm), got " +
+                                std::to_string(camera_height_mm));
+  }
+  floor.offset_mm -= kToeJointHeightMm;
+  return floor;
+}
+
 StatusOr<GroundPlane> MakeGroundPlane(const Eigen::Vector3d& normal, double offset_mm) {
   if (!normal.allFinite() || !(normal.norm() > 1e-9) || !std::isfinite(offset_mm)) {
     return InvalidArgumentError("a floor needs a finite, non-zero normal and a finite offset");

@@ -17,6 +17,14 @@ namespace vnect {
 // the normal is a unit vector not parallel to the camera's x axis.
 Eigen::Isometry3d FloorFromCamera(const GroundPlane& floor, const Eigen::Vector3d& origin_in_cam);
 
+// How far a standing person's toe joints (the balls of the feet, where skeletons put them) are
+// above the real floor, mm: the toe-joint plane of core/ground.h is the real floor raised by it.
+inline constexpr double kToeJointHeightMm = 25.0;
+
+// The toe-joint plane (core/ground.h) over a camera `camera_height_mm` above the real floor (> 0,
+// < 100 m, and above the toe joints), pitched down by `pitch_deg` (in (−90, 90)), not rolled.
+StatusOr<GroundPlane> ToePlaneFromCameraPose(double camera_height_mm, double pitch_deg);
+
 // The floor seen by a camera `camera_height_mm` above it (> 0, < 100 m), pitched down by
 // `pitch_deg` (in (−90, 90); positive: looking down) and not rolled, in camera space. The plane is
 // where the floor is: callers that want the toe-joint plane (core/ground.h) raise it.

@@ -34,6 +34,14 @@ TEST(FloorFrame, PitchedCameraSeesTheFloorAtItsHeight) {
   }
 }
 
+TEST(FloorFrame, ToePlaneIsTheFloorRaisedByTheToeJoints) {
+  const GroundPlane floor = GroundFromCameraPose(1500.0, 20.0).value();
+  const GroundPlane toes = ToePlaneFromCameraPose(1500.0, 20.0).value();
+  const Eigen::Vector3d p(100.0, 800.0, 3000.0);
+  EXPECT_NEAR(floor.HeightMm(p) - toes.HeightMm(p), kToeJointHeightMm, 1e-9);
+  EXPECT_FALSE(ToePlaneFromCameraPose(10.0, 0.0).ok());
+}
+
 TEST(FloorFrame, RejectsImpossibleCameraPosesAndDegeneratePlanes) {
   EXPECT_FALSE(GroundFromCameraPose(0.0, 10.0).ok());
   EXPECT_FALSE(GroundFromCameraPose(-5.0, 10.0).ok());

@@ -170,15 +170,34 @@ Status BvhFileWriter::Finish(const Skeleton& skeleton) {
   return out_.Commit();
 }
 
+FrameTransform BvhFromCameraFor(const SkeletonPose& pose, bool floor_frame,
+                                const FrameTransform& fallback) {
+  if (!floor_frame || !pose.world_from_camera.has_value()) return fallback;
+  // The floor frame is already BVH's axes (Y up, right-handed, the camera on +Z).
+  return FrameTransform(pose.world_from_camera->linear(), pose.world_from_camera->translation());
+}
+
+FrameTransform FirstBvhFromCamera(std::span<const SkeletonPose> poses, bool floor_frame) {
+  for (const SkeletonPose& pose : poses) {
+    if (floor_frame && pose.world_from_camera.has_value()) {
+      return BvhFromCameraFor(pose, floor_frame, BvhFromCamera());
+    }
+  }
+  return BvhFromCamera();
+}
+
 Status WriteBvh(const Skeleton& skeleton, std::span<const SkeletonPose> poses,
                 const BvhWriterOptions& options, std::ostream& out) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   WriteHeader(skeleton, static_cast<int64_t>(poses.size()), options, out);
   Eigen::Vector3d root_mm = Eigen::Vector3d::Zero();
   JointRotations rotations = IdentityRotations();
+  // An untracked frame holds the last pose, in the last pose's frame.
+  FrameTransform held = FirstBvhFromCamera(poses, options.floor_frame);
   for (const SkeletonPose& pose : poses) {
     VNECT_RETURN_IF_ERROR(HoldPose(pose, &root_mm, &rotations));
-    out << FrameLine(root_mm, rotations, BvhFromCamera(), options.units_per_mm) << "\n";
+    if (pose.state != TrackingState::kUntracked) held = BvhFromCameraFor(pose, options.floor_frame, held);
+    out << FrameLine(root_mm, rotations, held, options.units_per_mm) << "\n";
   }
   if (!out) return DataLossError("BVH: writing failed");
   return OkStatus();

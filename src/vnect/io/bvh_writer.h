@@ -23,9 +23,20 @@ struct BvhWriterOptions {
   // File units per millimetre: 0.1 writes centimetres (the default, as most BVH files and
   // importers expect), 1.0 millimetres. > 0.
   double units_per_mm = 0.1;
+  // Write every frame in the floor frame (geometry/floor_frame.h: Y up, the person standing on
+  // the grid) once the poses carry one; false: in BvhFromCamera(), tilted with the camera's pitch.
+  bool floor_frame = true;
 
   Status Validate() const;
 };
+
+// The transform a pose is written in: its own floor frame (as a BVH transform) when `floor_frame`
+// and it has one, else `fallback` (BvhFromCamera(), or the first floor frame of the file for the
+// frames before the floor was known).
+FrameTransform BvhFromCameraFor(const SkeletonPose& pose, bool floor_frame,
+                                const FrameTransform& fallback);
+// The first floor frame among `poses` as a BVH transform, or BvhFromCamera() if none has one.
+FrameTransform FirstBvhFromCamera(std::span<const SkeletonPose> poses, bool floor_frame);
 
 // The BVH this project writes (the rules Blender's and three.js's importers need, docs/
 // data_formats.md): one ROOT (the pelvis) with `Xposition Yposition Zposition Zrotation Xrotation
@@ -72,7 +83,9 @@ class BvhFileWriter {
   JointRotations rotations_ = IdentityRotations();
 };
 
-// The same BVH for poses held in memory, written to `out`, every frame in BvhFromCamera().
+// The same BVH for poses held in memory, written to `out`: each frame in its floor frame
+// (options.floor_frame), the frames before the first floor frame in that one, or every frame in
+// BvhFromCamera() when no pose has a floor frame.
 Status WriteBvh(const Skeleton& skeleton, std::span<const SkeletonPose> poses,
                 const BvhWriterOptions& options, std::ostream& out);
 

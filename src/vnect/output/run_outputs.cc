@@ -46,7 +46,8 @@ StatusOr<std::unique_ptr<SinkList>> OpenRunOutputs(const RunOutputsOptions& opti
     sinks->Add(std::move(json));
   }
   if (!options.bvh_path.empty()) {
-    VNECT_ASSIGN_OR_RETURN(std::unique_ptr<BvhSink> bvh, BvhSink::Open(options.bvh_path, stream));
+    VNECT_ASSIGN_OR_RETURN(std::unique_ptr<BvhSink> bvh, BvhSink::Open(options.bvh_path, stream,
+                                                                      options.bvh_floor_frame));
     sinks->Add(std::move(bvh));
   }
   if (!options.overlay_path.empty()) {

@@ -19,6 +19,9 @@ struct RunOutputsOptions {
   std::string json_path;
   // The skeleton's motion as BVH; empty = none.
   std::string bvh_path;
+  // Write the BVH in the floor frame once the floor is known (--bvh-frame world, the default), or
+  // in the camera's frame (--bvh-frame camera).
+  bool bvh_floor_frame = true;
   // Overlay video (.mp4/.mov/.mkv/.avi): the frame with the 2D skeleton and a 3D view; empty = none.
   std::string overlay_path;
   // Show the overlay in a window (needs a display).

@@ -5,6 +5,7 @@
 
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
+#include "vnect/geometry/floor_frame.h"
 #include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/pipeline/skeleton_tracker_back_end.h"
 
@@ -22,6 +23,12 @@ Status RunJobOptions::Validate() const {
     return InvalidArgumentError("--person-height-mm must be a person's height in mm, (500, 3000)");
   }
   if (calibration_frames < 0) return InvalidArgumentError("--calibration-frames must be >= 0");
+  if (camera_height_mm.has_value() != camera_pitch_deg.has_value()) {
+    return InvalidArgumentError("--camera-height-mm and --camera-pitch-deg go together");
+  }
+  if (camera_height_mm.has_value()) {
+    VNECT_RETURN_IF_ERROR(ToePlaneFromCameraPose(*camera_height_mm, *camera_pitch_deg).status());
+  }
   VNECT_RETURN_IF_ERROR(outputs.Validate());
   return pipeline.Validate();
 }
@@ -59,6 +66,10 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   tracker_options.camera = camera;
   tracker_options.person_height_mm = options.person_height_mm;
   tracker_options.calibration_frames = options.calibration_frames;
+  if (options.camera_height_mm.has_value()) {
+    VNECT_ASSIGN_OR_RETURN(tracker_options.grounding.given_floor,
+                           ToePlaneFromCameraPose(*options.camera_height_mm, *options.camera_pitch_deg));
+  }
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<SkeletonTracker> tracker,
                          SkeletonTracker::Create(tracker_options));
   VNECT_ASSIGN_OR_RETURN(

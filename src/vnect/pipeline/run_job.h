@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct RunJobOptions {
   double vertical_fov_deg = 54.0;
   // The person's height; scales the default skeleton (mm).
   double person_height_mm = 1700.0;
+  // The camera's height above the floor (mm) and downward pitch (deg): a given floor instead of
+  // one estimated from the feet. Both or neither.
+  std::optional<double> camera_height_mm;
+  std::optional<double> camera_pitch_deg;
   // Bone lengths averaged over this many first tracked frames; 0 = default proportions.
   int calibration_frames = 0;
   // Steadiness against latency of the back end's filters (cnn_tracker_options.h).
