@@ -53,6 +53,7 @@ int RunFit(int argc, char** argv) {
   double person_height_mm = Skeleton::kDefaultPersonHeightMm;
   int calibration_frames = 100;
   bool raw = false;
+  std::string lower_body = fitting::LowerBodyPoseName(fitting::PosePriorOptions().lower_body);
   app.add_option("--observations", observations_path, "observation JSON Lines file")->required();
   auto* camera_option =
       app.add_option("--camera", camera_path, "OpenCV calibration YAML (camera_matrix, image size)");
@@ -68,12 +69,18 @@ int RunFit(int argc, char** argv) {
   app.add_option("--calibration-frames", calibration_frames,
                  "first frames whose 3D joints calibrate the bone lengths; 0 = default proportions")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--lower-body", lower_body,
+                 "pose that holds legs the network does not see: stand, sit, or free (fit the "
+                 "network's guess)")
+      ->capture_default_str();
   app.add_option("--out", out_path, "output pose JSON Lines file")->required();
   app.add_option("--bvh", bvh_path, "also write the skeleton animation as BVH (centimetres)");
   app.add_flag("--raw", raw,
                "write the raw per-frame baseline instead: observed 3D joints at the least-squares "
                "root, no filtering or fitting");
   CLI11_PARSE(app, argc, argv);
+  const StatusOr<fitting::LowerBodyPose> lower_body_pose = fitting::ParseLowerBodyPose(lower_body);
+  if (!lower_body_pose.ok()) return Fail(lower_body_pose.status());
   if (raw && !bvh_path.empty()) {
     return Fail(InvalidArgumentError("--bvh needs a fitted skeleton; it cannot be used with --raw"));
   }
@@ -122,6 +129,7 @@ int RunFit(int argc, char** argv) {
     options.camera = camera;
     options.person_height_mm = person_height_mm;
     options.calibration_keeps_observed_scale = height_option->count() == 0;
+    options.pose_prior.lower_body = *lower_body_pose;
     auto tracker = SkeletonTracker::Create(options);
     if (!tracker.ok()) return Fail(tracker.status());
     if (calibration_frames > 0) {

@@ -91,6 +91,11 @@ int RunRun(int argc, char** argv) {
                  "average the skeleton's bone lengths over the first N tracked frames (0 = "
                  "default proportions)")
       ->capture_default_str();
+  std::string lower_body = fitting::LowerBodyPoseName(options.pose_prior.lower_body);
+  app.add_option("--lower-body", lower_body,
+                 "pose that holds legs the network does not see (a desk, the frame's edge): "
+                 "stand, sit, or free (fit the network's guess)")
+      ->capture_default_str();
   app.add_option("--json", options.outputs.json_path, "write pose lines (JSON Lines) here");
   app.add_option("--bvh", options.bvh_path, "write the skeleton's motion as BVH here");
   app.add_option("--overlay", options.outputs.overlay_path,
@@ -136,6 +141,12 @@ int RunRun(int argc, char** argv) {
     return 2;
   }
   options.smoothing = *parsed_smoothing;
+  auto parsed_lower_body = fitting::ParseLowerBodyPose(lower_body);
+  if (!parsed_lower_body.ok()) {
+    std::fprintf(stderr, "vnect run: %s\n", parsed_lower_body.status().ToString().c_str());
+    return 2;
+  }
+  options.pose_prior.lower_body = *parsed_lower_body;
   if (!vmc_address.empty()) {
     auto vmc = ParseVmcAddress(vmc_address);
     if (!vmc.ok()) {

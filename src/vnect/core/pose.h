@@ -32,6 +32,10 @@ struct SkeletonPose {
   // in camera space.
   std::array<Eigen::Quaterniond, kNumJoints> joint_rotations{};
   FitStats fit;
+  // How much each fitted joint is observed, in [0, 1] (index = joint id): 1 where the network sees
+  // it and the fit follows the network, 0 where a prior holds it (fitting/pose_prior.h). Set by
+  // the tracker; absent for estimates that are not tracked.
+  std::optional<std::array<double, kNumJoints>> joint_confidence;
   // Grounding (set by the tracker; absent for estimates that are not tracked, e.g. `fit --raw`).
   // The frame's floor; truth files carry the true floor with state kGiven.
   std::optional<GroundEstimate> ground;

@@ -33,10 +33,19 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals,
 bool ProjectionCost::Evaluate(double const* const* parameters, double* residuals,
                               double** jacobians) const {
   const double* x = parameters[0];
-  const Eigen::Vector3d& p = model_->Positions(x)[joint_];
-  if (!(p.z() >= kMinDepthMm)) return false;
   const double s = std::sqrt(weight_ * target_->keypoints_weight[joint_]);
   Eigen::Map<Eigen::Vector2d> r(residuals);
+  if (s == 0.0) {
+    // A joint without a keypoint may lie anywhere, also behind the camera: failing here would
+    // fail the whole solve (before, a close-up's unseen legs stopped every fit at its start).
+    r.setZero();
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      RowJacobian(jacobians[0], 2, kNumPoseParams).setZero();
+    }
+    return true;
+  }
+  const Eigen::Vector3d& p = model_->Positions(x)[joint_];
+  if (!(p.z() >= kMinDepthMm)) return false;
   r = s * (camera_->Project<double>(p) - target_->keypoints_px[joint_]);
   if (jacobians != nullptr && jacobians[0] != nullptr) {
     RowJacobian jac(jacobians[0], 2, kNumPoseParams);

@@ -8,6 +8,7 @@
 #include "vnect/core/joints.h"
 #include "vnect/core/observation.h"
 #include "vnect/fitting/pose_model.h"
+#include "vnect/fitting/pose_prior.h"
 #include "vnect/geometry/camera.h"
 
 namespace vnect::fitting {
@@ -22,6 +23,8 @@ struct FitTarget {
   std::array<Eigen::Vector2d, kNumJoints> keypoints_px{};
   // Per-joint weight of the 2D term (the keypoint's confidence; 0 drops the joint).
   std::array<double, kNumJoints> keypoints_weight{};
+  // What holds the rotations the data above do not observe (pose_prior.h); weight 0: nothing.
+  PosePriorTarget prior;
 };
 
 // The fitted poses of the frames before, for the temporal terms.
@@ -57,8 +60,8 @@ class IkCost final : public ceres::SizedCostFunction<3, kNumPoseParams> {
 };
 
 // One joint's share of E_proj = Σ_j c_j ‖Π(P^G_j) − K_j‖² (px²), Π the pinhole projection. Fails
-// the evaluation (so Ceres shrinks its step) if the joint would lie less than 1 mm in front of
-// the camera.
+// the evaluation (so Ceres shrinks its step) if a joint with weight > 0 would lie less than 1 mm
+// in front of the camera.
 class ProjectionCost final : public ceres::SizedCostFunction<2, kNumPoseParams> {
  public:
   ProjectionCost(PoseModel* model, const PinholeCamera* camera, const FitTarget* target, int joint,

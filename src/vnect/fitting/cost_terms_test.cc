@@ -86,6 +86,11 @@ TEST_F(CostTermsTest, ProjectionIsZeroAtTheKeypointsAndSeesTheRoot) {
   std::vector<double> r(proj.num_residuals());
   const double* parameters[] = {behind.data()};
   EXPECT_FALSE(proj.Evaluate(parameters, r.data(), nullptr));
+  // Unless the joint has no keypoint (weight 0): then it may lie anywhere.
+  target_.keypoints_weight[kHeadTop] = 0.0;
+  EXPECT_TRUE(proj.Evaluate(parameters, r.data(), nullptr));
+  EXPECT_EQ(r[0], 0.0);
+  EXPECT_EQ(r[1], 0.0);
 }
 
 TEST_F(CostTermsTest, SmoothnessPenalisesRootRelativeDeviationFromConstantVelocity) {

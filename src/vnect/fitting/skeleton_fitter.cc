@@ -1,6 +1,8 @@
 #include "vnect/fitting/skeleton_fitter.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include "vnect/core/stopwatch.h"
 #include "vnect/fitting/root_solver.h"
@@ -39,14 +41,19 @@ Status SkeletonFitterOptions::Validate() const {
 std::string FitSummary::BriefReport() const {
   char buffer[256];
   std::snprintf(buffer, sizeof(buffer),
-                "%s LM %d it, E %.1f (ik %.3g proj %.3g smooth %.3g depth %.3g rot %.3g), %s, %lld us",
+                "%s LM %d it, E %.1f (ik %.3g proj %.3g smooth %.3g depth %.3g rot %.3g prior %.3g), "
+                "%s, %lld us",
                 initialized ? "init" : "warm", iterations, total_cost, ik_cost, projection_cost,
-                smoothness_cost, depth_cost, rotation_prior_cost, termination.c_str(),
+                smoothness_cost, depth_cost, rotation_prior_cost, pose_prior_cost, termination.c_str(),
                 static_cast<long long>(time_us));
   return buffer;
 }
 
 namespace {
+
+// The closed-form start keeps every weighted joint at least this far in front of the camera, mm:
+// about a webcam's nearest focus.
+constexpr double kMinInitialDepthMm = 100.0;
 
 ceres::Problem::Options ProblemOptions() {
   ceres::Problem::Options options;
@@ -92,7 +99,7 @@ SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& ca
     problem_.AddResidualBlock(projection_costs_.back().get(), projection_loss_.get(), x_.data());
   }
   for (ceres::CostFunction* term : std::initializer_list<ceres::CostFunction*>{
-           &smoothness_cost_, &depth_cost_, &rotation_prior_cost_}) {
+           &smoothness_cost_, &depth_cost_, &rotation_prior_cost_, &pose_prior_cost_}) {
     problem_.AddResidualBlock(term, nullptr, x_.data());
   }
   solver_options_.minimizer_type = ceres::TRUST_REGION;
@@ -144,9 +151,28 @@ StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timesta
   const bool warm = has_previous_;
   VNECT_ASSIGN_OR_RETURN(FitResult result, Solve(timestamp_us));
   if (warm && result.summary.mean_reprojection_px > options_.max_mean_reprojection_px) {
+    // The closed-form restart replaces the warm solve only where it re-projects better: on a
+    // webcam close-up the network's 3D puts a hand raised towards the lens so far forward that the
+    // restart came out 80-140 px off where the warm solve was 20-25 px (docs/fitting.md).
+    const TemporalTarget warm_temporal = temporal_;
+    const PoseParams warm_x = x_;
+    const int64_t warm_dt_us = previous_dt_us_;
+    const JointRotations warm_before_previous = before_previous_rotations_;
     Reset();
-    VNECT_ASSIGN_OR_RETURN(result, Solve(timestamp_us));
-    result.summary.reinitialized = true;
+    StatusOr<FitResult> restarted = Solve(timestamp_us);
+    if (restarted.ok() &&
+        restarted->summary.mean_reprojection_px < result.summary.mean_reprojection_px) {
+      result = *std::move(restarted);
+      result.summary.reinitialized = true;
+    } else {
+      temporal_ = warm_temporal;
+      x_ = warm_x;
+      previous_dt_us_ = warm_dt_us;
+      before_previous_rotations_ = warm_before_previous;
+      previous_rotations_ = result.rotations;
+      has_previous_ = true;
+      previous_timestamp_us_ = timestamp_us;
+    }
   }
   result.summary.time_us = stopwatch.ElapsedMicros();
   return result;
@@ -170,11 +196,21 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   if (!has_previous_) {
     std::array<bool, kNumJoints> present;
     for (int j = 0; j < kNumJoints; ++j) present[j] = target_.joints_3d_weight[j] > 0.0;
-    const JointRotations rotations = AlignToPositions(model_.skeleton(), target_.joints_3d_mm, present);
+    // Rotations that nothing observes start where the prior holds them.
+    const JointRotations rotations =
+        AlignToPositions(model_.skeleton(), target_.joints_3d_mm, present, &target_.prior.rotations);
     const Joints3D relative = ForwardKinematics(model_.skeleton(), rotations, Eigen::Vector3d::Zero());
-    VNECT_ASSIGN_OR_RETURN(const Eigen::Vector3d root,
+    VNECT_ASSIGN_OR_RETURN(Eigen::Vector3d root,
                            SolveRootPosition(camera_, relative, target_.keypoints_px,
                                              target_.keypoints_weight));
+    // The solve may start with a joint behind the camera (a close-up's arm that the network puts
+    // further forward than the head is from the lens), where no projection is defined and the
+    // solve would stop at once: move the body back until every weighted joint is in front.
+    double nearest_mm = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < kNumJoints; ++j) {
+      if (target_.keypoints_weight[j] > 0.0) nearest_mm = std::min(nearest_mm, root.z() + relative[j].z());
+    }
+    if (nearest_mm < kMinInitialDepthMm) root.z() += kMinInitialDepthMm - nearest_mm;
     model_.SetReference(rotations);
     x_.setZero();
     x_.head<3>() = root;
@@ -185,6 +221,7 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
     model_.SetReference(PredictedRotations(temporal_.dt_ratio));
     x_.tail<3 * kNumRotatedJoints>().setZero();  // x_'s root is the previous frame's.
   }
+  pose_prior_cost_.SetTarget(target_.prior, model_.reference());
 
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(solver_options_, &problem_, &ceres_summary);
@@ -200,18 +237,22 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   summary.smoothness_cost = TermCost(smoothness_cost_);
   summary.depth_cost = TermCost(depth_cost_);
   summary.rotation_prior_cost = TermCost(rotation_prior_cost_);
+  summary.pose_prior_cost = TermCost(pose_prior_cost_);
   summary.total_cost = summary.ik_cost + summary.projection_cost + summary.smoothness_cost +
-                       summary.depth_cost + summary.rotation_prior_cost;
+                       summary.depth_cost + summary.rotation_prior_cost + summary.pose_prior_cost;
+  // Weighted by the keypoints' weights: a barely seen joint (a wrist at the image border with
+  // weight 0.05) that the fit rightly ignores must not count as a lost fit.
   double reprojection_sum = 0.0;
-  int reprojection_count = 0;
+  double weight_sum = 0.0;
   for (int j = 0; j < kNumJoints; ++j) {
-    if (!(target_.keypoints_weight[j] > 0.0)) continue;
+    const double w = target_.keypoints_weight[j];
+    if (!(w > 0.0)) continue;
     const Eigen::Vector3d& p = result.joints_3d_global_mm[j];
-    reprojection_sum += p.z() > 1.0 ? (camera_.Project<double>(p) - target_.keypoints_px[j]).norm()
-                                    : 1e6;
-    ++reprojection_count;
+    reprojection_sum +=
+        w * (p.z() > 1.0 ? (camera_.Project<double>(p) - target_.keypoints_px[j]).norm() : 1e6);
+    weight_sum += w;
   }
-  summary.mean_reprojection_px = reprojection_count > 0 ? reprojection_sum / reprojection_count : 0.0;
+  summary.mean_reprojection_px = weight_sum > 0.0 ? reprojection_sum / weight_sum : 0.0;
 
   // History for the next frame.
   if (has_previous_) {

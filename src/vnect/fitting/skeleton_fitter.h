@@ -58,9 +58,10 @@ struct SkeletonFitterOptions {
   double warm_start_angular_velocity_fraction = 0.5;
   // Relative cost decrease below which a solve stops (Ceres' function_tolerance); > 0.
   double function_tolerance = 1e-7;
-  // Tracking-failure detection: a warm-started solve whose mean re-projection error over the
-  // confident joints exceeds this is discarded and the frame re-initialised from closed form
-  // (the temporal terms can carry a weakly observed depth away after a jump in the input), px; > 0.
+  // Tracking-failure detection: a warm-started solve whose mean re-projection error (weighted by
+  // the keypoints' weights) exceeds this is replaced by a solve re-initialised from closed form,
+  // if that one re-projects better (the temporal terms can carry a weakly observed depth away
+  // after a jump in the input), px; > 0.
   double max_mean_reprojection_px = 25.0;
   // A timestamp gap longer than this ends the temporal terms and re-initialises from closed form,
   // µs; > 0.
@@ -73,7 +74,7 @@ struct SkeletonFitterOptions {
 struct FitSummary {
   bool initialized = false;  // This frame started from the closed-form initialisation.
   bool reinitialized = false;  // The warm-started solve failed and was replaced (see options).
-  double mean_reprojection_px = 0.0;  // Over joints with keypoint weight > 0.
+  double mean_reprojection_px = 0.0;  // Over the joints, weighted by their keypoint weights.
   int iterations = 0;        // Levenberg–Marquardt iterations.
   // The weighted energy terms at the solution (ω · E, in the units of SkeletonFitterOptions; the
   // plain L2 values, before any robust loss).
@@ -82,6 +83,7 @@ struct FitSummary {
   double smoothness_cost = 0.0;
   double depth_cost = 0.0;
   double rotation_prior_cost = 0.0;
+  double pose_prior_cost = 0.0;
   double total_cost = 0.0;
   std::string termination;  // Ceres' termination type, e.g. "CONVERGENCE".
   int64_t time_us = 0;      // Wall time of Fit().
@@ -144,6 +146,7 @@ class SkeletonFitter {
   SmoothnessCost smoothness_cost_;
   DepthCost depth_cost_;
   RotationPriorCost rotation_prior_cost_;
+  PosePriorCost pose_prior_cost_;
   ceres::Problem problem_;
   ceres::Solver::Options solver_options_;
   PoseParams x_;

@@ -24,6 +24,7 @@ Status SkeletonTrackerOptions::Validate() const {
   VNECT_RETURN_IF_ERROR(local_filter.Validate().WithContext("local_filter"));
   VNECT_RETURN_IF_ERROR(global_filter.Validate().WithContext("global_filter"));
   VNECT_RETURN_IF_ERROR(root_filter.Validate().WithContext("root_filter"));
+  VNECT_RETURN_IF_ERROR(pose_prior.Validate().WithContext("pose_prior"));
   return fitter.Validate();
 }
 
@@ -51,7 +52,8 @@ SkeletonTracker::SkeletonTracker(const SkeletonTrackerOptions& options, const Sk
       keypoints_filter_(options.keypoints_filter),
       local_filter_(options.local_filter),
       global_filter_(options.global_filter),
-      root_filter_(options.root_filter) {
+      root_filter_(options.root_filter),
+      pose_prior_(options.pose_prior) {
   options_.fitter.max_gap_us = options.max_gap_us;
   if (options.calibration_frames > 0) calibrator_.emplace(skeleton);
 }
@@ -61,6 +63,7 @@ void SkeletonTracker::Reset() {
   local_filter_.Reset();
   global_filter_.Reset();
   root_filter_.Reset();
+  pose_prior_.Reset();
   if (fitter_ != nullptr) fitter_->Reset();
   has_previous_ = false;
 }
@@ -122,6 +125,17 @@ std::array<bool, kNumJoints> PresentJoints(const Observation& observation, int* 
   return present;
 }
 
+// The joints that calibrate the skeleton: those the network sees. Its guesses for the others
+// (legs outside the image) are not measurements of the person's bones.
+std::array<bool, kNumJoints> SeenJoints(const Observation& observation,
+                                        const std::array<bool, kNumJoints>& present,
+                                        const fitting::PosePriorOptions& options) {
+  const std::array<double, kNumJoints> observed = fitting::JointObservedness(observation, options);
+  std::array<bool, kNumJoints> seen;
+  for (int j = 0; j < kNumJoints; ++j) seen[j] = present[j] && observed[j] >= 0.5;
+  return seen;
+}
+
 }  // namespace
 
 Status SkeletonTracker::CalibrateFrom(std::span<const Observation> observations) {
@@ -131,7 +145,7 @@ Status SkeletonTracker::CalibrateFrom(std::span<const Observation> observations)
     int count = 0;
     const std::array<bool, kNumJoints> present = PresentJoints(observation, &count);
     if (count < options_.min_joints) continue;
-    calibrator.Add(observation.joints_3d_mm, present);
+    calibrator.Add(observation.joints_3d_mm, SeenJoints(observation, present, options_.pose_prior));
   }
   VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(calibrator));
   calibrator_.reset();  // An explicit calibration replaces the streaming one.
@@ -160,13 +174,16 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
   has_previous_ = true;
   previous_timestamp_us_ = observation.timestamp_us;
 
+  // How much each joint is seen: what its data terms are weighted by, and the prior holds the rest.
+  const fitting::PartialView& view = pose_prior_.Observe(observation);
+
   // 1-Euro on K_t and P^L_t (§4.2).
   const Keypoints2D keypoints = keypoints_filter_.Filter(observation.keypoints_2d, observation.timestamp_us);
   const Joints3D local = local_filter_.Filter(observation.joints_3d_mm, observation.timestamp_us, &present);
 
   if (calibrator_.has_value()) {
     // Unfiltered: low-passing each joint on its own shortens bones that turn.
-    calibrator_->Add(observation.joints_3d_mm, present);
+    calibrator_->Add(observation.joints_3d_mm, SeenJoints(observation, present, options_.pose_prior));
     if (calibrator_->frames() >= options_.calibration_frames) {
       VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(*calibrator_));
       calibrator_.reset();
@@ -187,9 +204,10 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
   for (int j = 0; j < kNumJoints; ++j) {
     const double confidence = present[j] ? observation.keypoints_2d[j].confidence : 0.0;
     target.keypoints_px[j] = camera_->UndistortPixel(keypoints[j].px);
-    target.keypoints_weight[j] = confidence;
-    target.joints_3d_weight[j] = retargeted[j] ? confidence : 0.0;
+    target.keypoints_weight[j] = confidence * view.data_scale[j];
+    target.joints_3d_weight[j] = retargeted[j] ? confidence * view.data_scale[j] : 0.0;
   }
+  target.prior = pose_prior_.Target();
   auto fit = fitter_->Fit(target, observation.timestamp_us);
   if (!fit.ok()) {
     // Not enough to initialise from: treat as a frame without a person.
@@ -198,6 +216,7 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
     return pose;
   }
   last_summary_ = fit->summary;
+  pose_prior_.Remember(fit->rotations);
 
   // 1-Euro on the root-relative P^G_t − d_t and the constant-velocity RootFilter on d_t (the
   // root's depth is smoothed by a motion model, not by a lagging low-pass), then back onto the
@@ -218,6 +237,7 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
     pose.joints_3d_mm[j] = pose.joints_3d_global_mm[j] - root;
     pose.joint_rotations[j] = Eigen::Quaterniond(rotations[j]).normalized();
   }
+  pose.joint_confidence = view.observed;
   pose.fit.iterations = fit->summary.iterations;
   pose.fit.cost = fit->summary.total_cost;
   pose.fit.time_us = fit->summary.time_us;

@@ -10,6 +10,7 @@
 #include "vnect/core/status.h"
 #include "vnect/filter/joints_filter.h"
 #include "vnect/filter/one_euro_filter.h"
+#include "vnect/fitting/pose_prior.h"
 #include "vnect/fitting/root_filter.h"
 #include "vnect/fitting/skeleton_fitter.h"
 #include "vnect/geometry/camera.h"
@@ -57,6 +58,8 @@ struct SkeletonTrackerOptions {
   // A timestamp gap longer than this resets the filters and the fit, µs; > 0.
   int64_t max_gap_us = 500'000;
   fitting::SkeletonFitterOptions fitter;
+  // What holds the joints the network does not see (partial views: `--lower-body`).
+  fitting::PosePriorOptions pose_prior;
 
   Status Validate() const;
 };
@@ -105,6 +108,7 @@ class SkeletonTracker {
   Joints3DFilter local_filter_;
   Joints3DFilter global_filter_;
   fitting::RootFilter root_filter_;
+  fitting::PosePrior pose_prior_;
   std::optional<SkeletonCalibrator> calibrator_;  // While streaming calibration runs.
   // The skeleton was calibrated from P^L at P^L's own scale: E_IK then uses P^L as it is.
   // Retargeting P^L to the bone lengths takes each bone's direction from noisy positions, and a

@@ -108,6 +108,11 @@ nlohmann::json PoseToJson(const SkeletonPose& pose, const PoseLineOptions& optio
                   {"cost", pose.fit.cost},
                   {"time_us", pose.fit.time_us}};
   }
+  if (pose.joint_confidence.has_value()) {
+    nlohmann::json confidence = nlohmann::json::array();
+    for (double c : *pose.joint_confidence) confidence.push_back(jsonl::Round(c));
+    out["joint_confidence"] = std::move(confidence);
+  }
   if (pose.keypoints_2d.has_value()) {
     nlohmann::json keypoints = nlohmann::json::array();
     for (const Keypoint2D& k : *pose.keypoints_2d) {
@@ -187,6 +192,21 @@ StatusOr<SkeletonPose> PoseFromJson(const nlohmann::json& line, const Location& 
     if (!it->contains("cost")) return FieldError(where, "fit.cost", "missing");
     VNECT_ASSIGN_OR_RETURN(pose.fit.cost, jsonl::GetFiniteDouble((*it)["cost"], "fit.cost", where));
     VNECT_ASSIGN_OR_RETURN(pose.fit.time_us, jsonl::GetInt(*it, "time_us", where));
+  }
+  if (const auto it = line.find("joint_confidence"); it != line.end()) {
+    if (!it->is_array() || it->size() != kNumJoints) {
+      return FieldError(where, "joint_confidence",
+                        "expected an array of " + std::to_string(kNumJoints) + " numbers");
+    }
+    std::array<double, kNumJoints> confidence;
+    for (int j = 0; j < kNumJoints; ++j) {
+      const std::string field = "joint_confidence[" + std::to_string(j) + "]";
+      VNECT_ASSIGN_OR_RETURN(confidence[j], jsonl::GetFiniteDouble((*it)[j], field, where));
+      if (confidence[j] < 0.0 || confidence[j] > 1.0) {
+        return FieldError(where, field, "outside [0, 1]");
+      }
+    }
+    pose.joint_confidence = confidence;
   }
   if (line.contains("keypoints_2d")) {
     VNECT_ASSIGN_OR_RETURN(const auto k, jsonl::GetJointArray<3>(line, "keypoints_2d", where));

@@ -18,7 +18,9 @@ namespace vnect {
 //    "joints_3d_global": [[x,y,z] ×21] (mm, camera space), "root_mm": [x,y,z],
 //    "joints_3d": [[x,y,z] ×21] (root-relative, mm), "joint_rotations": [[w,x,y,z] ×21]
 //    (unit quaternions, each joint relative to its parent, the root's in camera space),
-//    "fit": {"iterations", "cost", "time_us"}, optional "keypoints_2d": [[u,v,conf] ×21],
+//    "fit": {"iterations", "cost", "time_us"},
+//    optional "joint_confidence": [c ×21] (how much each fitted joint is observed, [0, 1]),
+//    optional "keypoints_2d": [[u,v,conf] ×21],
 //    optional "box": [x_min, y_min, x_max, y_max],
 //    optional "ground": {"normal": [x,y,z] | null, "offset_mm": d | null,
 //                        "state": "estimating" | "estimated" | "given"} (camera space, n·p + d = 0),

@@ -116,6 +116,33 @@ TEST(PoseJsonl, BadGroundAndContactsAreFieldErrors) {
   }
 }
 
+TEST(PoseJsonl, JointConfidenceRoundTripsAndIsChecked) {
+  SkeletonPose pose = MakePose(1);
+  EXPECT_FALSE(PoseToJson(pose).contains("joint_confidence"));  // Absent unless set.
+  std::array<double, kNumJoints> confidence;
+  for (int j = 0; j < kNumJoints; ++j) confidence[j] = j / 20.0;
+  pose.joint_confidence = confidence;
+  const nlohmann::json line = PoseToJson(pose);
+  ASSERT_EQ(line["joint_confidence"].size(), static_cast<size_t>(kNumJoints));
+  const auto got = PoseFromJson(line, {"p.jsonl", 1});
+  ASSERT_TRUE(got.ok()) << got.status().ToString();
+  ASSERT_TRUE(got->joint_confidence.has_value());
+  for (int j = 0; j < kNumJoints; ++j) EXPECT_NEAR((*got->joint_confidence)[j], j / 20.0, 1e-3);
+
+  nlohmann::json too_high = line;
+  too_high["joint_confidence"][3] = 1.5;
+  nlohmann::json too_short = line;
+  too_short["joint_confidence"].erase(0);
+  for (const auto& [bad, expected] :
+       {std::pair{too_high, "field 'joint_confidence[3]': outside [0, 1]"},
+        std::pair{too_short, "field 'joint_confidence': expected an array of 21"}}) {
+    const auto result = PoseFromJson(bad, {"p.jsonl", 2});
+    ASSERT_FALSE(result.ok()) << expected;
+    EXPECT_NE(result.status().message().find(expected), std::string::npos)
+        << result.status().message();
+  }
+}
+
 TEST(PoseJsonl, RotationsAreWxyzQuaternions) {
   SkeletonPose pose = MakePose(0);
   pose.joint_rotations[kPelvis] = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);

@@ -16,6 +16,11 @@ vnect_test(run_job_test
   SOURCES run_job_test.cc
   DEPS vnect_pipeline)
 
+# Partial views: the shared video cropped to its upper body, against the uncropped run.
+vnect_test(partial_view_test
+  SOURCES partial_view_test.cc
+  DEPS vnect_pipeline opencv_videoio)
+
 # `vnect run` as a user runs it: bad inputs fail before work; a short run writes every output.
 vnect_test(run_command_test
   SOURCES run_command_test.cc

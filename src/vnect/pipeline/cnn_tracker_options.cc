@@ -1,5 +1,7 @@
 #include "vnect/pipeline/cnn_tracker_options.h"
 
+#include <cmath>
+
 namespace vnect {
 
 StatusOr<Smoothing> ParseSmoothing(const std::string& name) {
@@ -22,6 +24,19 @@ SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   options.root_filter.measurement_sigma_z_mm = 1500.0;
   options.root_filter.initial_velocity_sigma_mm_per_s = 2000.0;
   return options;
+}
+
+StatusOr<Skeleton> BlazePoseSkeleton(double person_height_mm) {
+  VNECT_ASSIGN_OR_RETURN(const Skeleton base, Skeleton::Default(person_height_mm));
+  std::array<Eigen::Vector3d, kNumJoints> offsets = base.rest_offsets();
+  // In the default's units (half the shoulder width is 165 mm before scaling).
+  const double scale = std::abs(offsets[kRightShoulder].x()) / 165.0;
+  offsets[kHead] = scale * Eigen::Vector3d(0.0, -190.0, -10.0);
+  offsets[kHeadTop] = scale * Eigen::Vector3d(0.0, -115.0, 10.0);
+  offsets[kRightShoulder].y() = 0.0;
+  offsets[kLeftShoulder].y() = 0.0;
+  VNECT_ASSIGN_OR_RETURN(const Skeleton shaped, Skeleton::FromRestOffsets(offsets));
+  return shaped.ScaledToHeight(person_height_mm);
 }
 
 }  // namespace vnect

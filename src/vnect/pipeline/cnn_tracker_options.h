@@ -37,4 +37,13 @@ StatusOr<Smoothing> ParseSmoothing(const std::string& name);
 // below the raw network output). kResponsive returns the tracker's defaults unchanged.
 SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing = Smoothing::kSmooth);
 
+// The default skeleton at `person_height_mm` with its head and shoulders shaped like BlazePose's
+// landmarks, which the joint mapping turns into the neck (the shoulders' midpoint) and the head
+// (the ears' midpoint): the head 190 mm above the shoulder line and the crown 115 mm above that,
+// as BlazePose's own world landmarks place them on every shared clip (191 and 115 mm), against
+// the default's 135 and 130 mm with the neck 25 mm above the shoulders. The default's shape put
+// the fitted head and neck 8-11 px off their keypoints on the full-body video, and a webcam
+// close-up's ~70 px off (docs/fitting.md, "Partial views"). Fails for heights Skeleton rejects.
+StatusOr<Skeleton> BlazePoseSkeleton(double person_height_mm);
+
 }  // namespace vnect

@@ -73,6 +73,11 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   tracker_options.camera = camera;
   tracker_options.person_height_mm = options.person_height_mm;
   tracker_options.calibration_frames = options.calibration_frames;
+  tracker_options.pose_prior = options.pose_prior;
+  VNECT_ASSIGN_OR_RETURN(const RegressorSpec spec, ParseRegressorSpec(options.model));
+  if (spec.kind == RegressorSpec::Kind::kBlazePose) {
+    VNECT_ASSIGN_OR_RETURN(tracker_options.skeleton, BlazePoseSkeleton(options.person_height_mm));
+  }
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<SkeletonTracker> tracker,
                          SkeletonTracker::Create(tracker_options));
   auto back_end = std::make_unique<SkeletonTrackerBackEnd>(std::move(tracker));

@@ -37,6 +37,8 @@ struct RunJobOptions {
   int calibration_frames = 0;
   // Steadiness against latency of the back end's filters (cnn_tracker_options.h).
   Smoothing smoothing = Smoothing::kSmooth;
+  // What holds the joints the network does not see (--lower-body).
+  fitting::PosePriorOptions pose_prior;
   // BVH of the whole run; empty = none.
   std::string bvh_path;
   RunOutputsOptions outputs;
