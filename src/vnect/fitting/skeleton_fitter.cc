@@ -12,7 +12,7 @@ namespace vnect::fitting {
 
 Status SkeletonFitterOptions::Validate() const {
   for (double w : {ik_weight, projection_weight, smoothness_weight, depth_weight,
-                   rotation_prior_weight}) {
+                   rotation_prior_weight, near_plane_weight}) {
     if (!(w >= 0.0) || !std::isfinite(w)) {
       return InvalidArgumentError("fitter weights must be finite and >= 0");
     }
@@ -41,19 +41,16 @@ Status SkeletonFitterOptions::Validate() const {
 std::string FitSummary::BriefReport() const {
   char buffer[256];
   std::snprintf(buffer, sizeof(buffer),
-                "%s LM %d it, E %.1f (ik %.3g proj %.3g smooth %.3g depth %.3g rot %.3g prior %.3g), "
-                "%s, %lld us",
+                "%s LM %d it, E %.1f (ik %.3g proj %.3g smooth %.3g depth %.3g rot %.3g prior %.3g "
+                "near %.3g), %s, %lld us",
                 initialized ? "init" : "warm", iterations, total_cost, ik_cost, projection_cost,
-                smoothness_cost, depth_cost, rotation_prior_cost, pose_prior_cost, termination.c_str(),
+                smoothness_cost, depth_cost, rotation_prior_cost, pose_prior_cost, near_plane_cost,
+                termination.c_str(),
                 static_cast<long long>(time_us));
   return buffer;
 }
 
 namespace {
-
-// The closed-form start keeps every weighted joint at least this far in front of the camera, mm:
-// about a webcam's nearest focus.
-constexpr double kMinInitialDepthMm = 100.0;
 
 ceres::Problem::Options ProblemOptions() {
   ceres::Problem::Options options;
@@ -80,6 +77,7 @@ SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& ca
       smoothness_cost_(&model_, &temporal_, options.smoothness_weight),
       depth_cost_(&model_, &temporal_, options.depth_weight),
       rotation_prior_cost_(options.rotation_prior_weight),
+      near_plane_cost_(&model_, options.near_plane_weight),
       problem_(ProblemOptions()) {
   x_.setZero();
   // The Huber scale is in residual units, which carry sqrt(weight).
@@ -99,7 +97,8 @@ SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& ca
     problem_.AddResidualBlock(projection_costs_.back().get(), projection_loss_.get(), x_.data());
   }
   for (ceres::CostFunction* term : std::initializer_list<ceres::CostFunction*>{
-           &smoothness_cost_, &depth_cost_, &rotation_prior_cost_, &pose_prior_cost_}) {
+           &smoothness_cost_, &depth_cost_, &rotation_prior_cost_, &pose_prior_cost_,
+           &near_plane_cost_}) {
     problem_.AddResidualBlock(term, nullptr, x_.data());
   }
   solver_options_.minimizer_type = ceres::TRUST_REGION;
@@ -210,7 +209,7 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
     for (int j = 0; j < kNumJoints; ++j) {
       if (target_.keypoints_weight[j] > 0.0) nearest_mm = std::min(nearest_mm, root.z() + relative[j].z());
     }
-    if (nearest_mm < kMinInitialDepthMm) root.z() += kMinInitialDepthMm - nearest_mm;
+    if (nearest_mm < kNearPlaneMm) root.z() += kNearPlaneMm - nearest_mm;
     model_.SetReference(rotations);
     x_.setZero();
     x_.head<3>() = root;
@@ -238,8 +237,10 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   summary.depth_cost = TermCost(depth_cost_);
   summary.rotation_prior_cost = TermCost(rotation_prior_cost_);
   summary.pose_prior_cost = TermCost(pose_prior_cost_);
+  summary.near_plane_cost = TermCost(near_plane_cost_);
   summary.total_cost = summary.ik_cost + summary.projection_cost + summary.smoothness_cost +
-                       summary.depth_cost + summary.rotation_prior_cost + summary.pose_prior_cost;
+                       summary.depth_cost + summary.rotation_prior_cost + summary.pose_prior_cost +
+                       summary.near_plane_cost;
   // Weighted by the keypoints' weights: a barely seen joint (a wrist at the image border with
   // weight 0.05) that the fit rightly ignores must not count as a lost fit.
   double reprojection_sum = 0.0;

@@ -13,6 +13,7 @@
 
 #include "vnect/core/status.h"
 #include "vnect/fitting/cost_terms.h"
+#include "vnect/fitting/near_plane_cost.h"
 #include "vnect/fitting/pose_model.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/skeleton/kinematics.h"
@@ -41,6 +42,10 @@ struct SkeletonFitterOptions {
   // Weight of the rotation prior (cost_terms.h, not in the paper), mm² per rad². >= 0. Small enough
   // that a 0.1 rad turn costs less than a 1 mm position error of one joint.
   double rotation_prior_weight = 100.0;
+  // Weight of the near-plane barrier (near_plane_cost.h, not in the paper) per mm² that a joint
+  // comes nearer the camera than kNearPlaneMm. >= 0. Strong enough to hold a hand raised to the
+  // lens against its keypoint's pull (a few px per mm of depth there).
+  double near_plane_weight = 1000.0;
   // Robust losses (not in the paper, which uses plain L2): a Huber loss per joint on E_proj and
   // E_IK with these scales, so that a gross outlier (a keypoint on the wrong limb) pulls with a
   // bounded force instead of dragging the whole body and its depth along. Residuals well below the
@@ -84,6 +89,7 @@ struct FitSummary {
   double depth_cost = 0.0;
   double rotation_prior_cost = 0.0;
   double pose_prior_cost = 0.0;
+  double near_plane_cost = 0.0;
   double total_cost = 0.0;
   std::string termination;  // Ceres' termination type, e.g. "CONVERGENCE".
   int64_t time_us = 0;      // Wall time of Fit().
@@ -147,6 +153,7 @@ class SkeletonFitter {
   DepthCost depth_cost_;
   RotationPriorCost rotation_prior_cost_;
   PosePriorCost pose_prior_cost_;
+  NearPlaneCost near_plane_cost_;
   ceres::Problem problem_;
   ceres::Solver::Options solver_options_;
   PoseParams x_;
