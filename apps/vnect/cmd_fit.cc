@@ -55,6 +55,7 @@ int RunFit(int argc, char** argv) {
   int calibration_frames = 100;
   bool raw = false;
   bool no_grounding = false;
+  std::string lower_body = fitting::LowerBodyPoseName(fitting::PosePriorOptions().lower_body);
   app.add_option("--observations", observations_path, "observation JSON Lines file")->required();
   auto* camera_option =
       app.add_option("--camera", camera_path, "OpenCV calibration YAML (camera_matrix, image size)");
@@ -70,6 +71,10 @@ int RunFit(int argc, char** argv) {
   app.add_option("--calibration-frames", calibration_frames,
                  "first frames whose 3D joints calibrate the bone lengths; 0 = default proportions")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--lower-body", lower_body,
+                 "pose that holds legs the network does not see: stand, sit, or free (fit the "
+                 "network's guess)")
+      ->capture_default_str();
   app.add_option("--out", out_path, "output pose JSON Lines file")->required();
   app.add_option("--bvh", bvh_path, "also write the skeleton animation as BVH (centimetres)");
   app.add_flag("--raw", raw,
@@ -89,6 +94,8 @@ int RunFit(int argc, char** argv) {
   app.add_flag("--no-grounding", no_grounding,
                "no floor, foot contacts or foot locking: the filtered fit as it is");
   CLI11_PARSE(app, argc, argv);
+  const StatusOr<fitting::LowerBodyPose> lower_body_pose = fitting::ParseLowerBodyPose(lower_body);
+  if (!lower_body_pose.ok()) return Fail(lower_body_pose.status());
   if (raw && !bvh_path.empty()) {
     return Fail(InvalidArgumentError("--bvh needs a fitted skeleton; it cannot be used with --raw"));
   }
@@ -145,6 +152,7 @@ int RunFit(int argc, char** argv) {
     options.calibration_keeps_observed_scale = height_option->count() == 0;
     options.grounding.enabled = !no_grounding;
     options.grounding.given_floor = given_floor;
+    options.pose_prior.lower_body = *lower_body_pose;
     auto tracker = SkeletonTracker::Create(options);
     if (!tracker.ok()) return Fail(tracker.status());
     if (calibration_frames > 0) {

@@ -13,6 +13,7 @@
 
 #include "vnect/core/status.h"
 #include "vnect/fitting/cost_terms.h"
+#include "vnect/fitting/near_plane_cost.h"
 #include "vnect/fitting/pose_model.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/skeleton/kinematics.h"
@@ -41,6 +42,10 @@ struct SkeletonFitterOptions {
   // Weight of the rotation prior (cost_terms.h, not in the paper), mm² per rad². >= 0. Small enough
   // that a 0.1 rad turn costs less than a 1 mm position error of one joint.
   double rotation_prior_weight = 100.0;
+  // Weight of the near-plane barrier (near_plane_cost.h, not in the paper) per mm² that a joint
+  // comes nearer the camera than kNearPlaneMm. >= 0. Strong enough to hold a hand raised to the
+  // lens against its keypoint's pull (a few px per mm of depth there).
+  double near_plane_weight = 1000.0;
   // Robust losses (not in the paper, which uses plain L2): a Huber loss per joint on E_proj and
   // E_IK with these scales, so that a gross outlier (a keypoint on the wrong limb) pulls with a
   // bounded force instead of dragging the whole body and its depth along. Residuals well below the
@@ -58,9 +63,10 @@ struct SkeletonFitterOptions {
   double warm_start_angular_velocity_fraction = 0.5;
   // Relative cost decrease below which a solve stops (Ceres' function_tolerance); > 0.
   double function_tolerance = 1e-7;
-  // Tracking-failure detection: a warm-started solve whose mean re-projection error over the
-  // confident joints exceeds this is discarded and the frame re-initialised from closed form
-  // (the temporal terms can carry a weakly observed depth away after a jump in the input), px; > 0.
+  // Tracking-failure detection: a warm-started solve whose mean re-projection error (weighted by
+  // the keypoints' weights) exceeds this is replaced by a solve re-initialised from closed form,
+  // if that one re-projects better (the temporal terms can carry a weakly observed depth away
+  // after a jump in the input), px; > 0.
   double max_mean_reprojection_px = 25.0;
   // A timestamp gap longer than this ends the temporal terms and re-initialises from closed form,
   // µs; > 0.
@@ -73,7 +79,7 @@ struct SkeletonFitterOptions {
 struct FitSummary {
   bool initialized = false;  // This frame started from the closed-form initialisation.
   bool reinitialized = false;  // The warm-started solve failed and was replaced (see options).
-  double mean_reprojection_px = 0.0;  // Over joints with keypoint weight > 0.
+  double mean_reprojection_px = 0.0;  // Over the joints, weighted by their keypoint weights.
   int iterations = 0;        // Levenberg–Marquardt iterations.
   // The weighted energy terms at the solution (ω · E, in the units of SkeletonFitterOptions; the
   // plain L2 values, before any robust loss).
@@ -82,6 +88,8 @@ struct FitSummary {
   double smoothness_cost = 0.0;
   double depth_cost = 0.0;
   double rotation_prior_cost = 0.0;
+  double pose_prior_cost = 0.0;
+  double near_plane_cost = 0.0;
   double total_cost = 0.0;
   std::string termination;  // Ceres' termination type, e.g. "CONVERGENCE".
   int64_t time_us = 0;      // Wall time of Fit().
@@ -144,6 +152,8 @@ class SkeletonFitter {
   SmoothnessCost smoothness_cost_;
   DepthCost depth_cost_;
   RotationPriorCost rotation_prior_cost_;
+  PosePriorCost pose_prior_cost_;
+  NearPlaneCost near_plane_cost_;
   ceres::Problem problem_;
   ceres::Solver::Options solver_options_;
   PoseParams x_;

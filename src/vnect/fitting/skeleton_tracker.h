@@ -11,6 +11,7 @@
 #include "vnect/filter/joints_filter.h"
 #include "vnect/filter/one_euro_filter.h"
 #include "vnect/fitting/grounding_stage.h"
+#include "vnect/fitting/pose_prior.h"
 #include "vnect/fitting/root_filter.h"
 #include "vnect/fitting/skeleton_fitter.h"
 #include "vnect/geometry/camera.h"
@@ -62,6 +63,8 @@ struct SkeletonTrackerOptions {
   fitting::SkeletonFitterOptions fitter;
   // The ground plane, foot contacts and foot locking after the filters (fitting/grounding_stage.h).
   fitting::GroundingOptions grounding;
+  // What holds the joints the network does not see (partial views: `--lower-body`).
+  fitting::PosePriorOptions pose_prior;
 
   Status Validate() const;
 };
@@ -113,6 +116,7 @@ class SkeletonTracker {
   Joints3DFilter local_filter_;
   Joints3DFilter global_filter_;
   fitting::RootFilter root_filter_;
+  fitting::PosePrior pose_prior_;
   std::optional<SkeletonCalibrator> calibrator_;  // While streaming calibration runs.
   // Set when the skeleton was calibrated from P^L: E_IK then uses P^L times this factor (1 at
   // P^L's own scale; person_height_mm over the calibrated height when rescaled), not retargeted.

@@ -70,6 +70,11 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
     VNECT_ASSIGN_OR_RETURN(tracker_options.grounding.given_floor,
                            ToePlaneFromCameraPose(*options.camera_height_mm, *options.camera_pitch_deg));
   }
+  tracker_options.pose_prior = options.pose_prior;
+  VNECT_ASSIGN_OR_RETURN(const RegressorSpec spec, ParseRegressorSpec(options.model));
+  if (spec.kind == RegressorSpec::Kind::kBlazePose) {
+    VNECT_ASSIGN_OR_RETURN(tracker_options.skeleton, BlazePoseSkeleton(options.person_height_mm));
+  }
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<SkeletonTracker> tracker,
                          SkeletonTracker::Create(tracker_options));
   VNECT_ASSIGN_OR_RETURN(
