@@ -103,12 +103,19 @@ void GroundPlaneEstimator::Refit() {
   if (static_cast<int>(samples_.size()) < options_.min_provisional_samples) return;
   const Eigen::Vector3d prior = UpPrior();
   Eigen::Vector3d normal = estimate_.plane.has_value() ? estimate_.plane->normal : prior;
-  // Start at the samples' median height: most candidates are planted feet.
-  std::vector<double> heights;
-  heights.reserve(samples_.size());
-  for (const Eigen::Vector3d& s : samples_) heights.push_back(normal.dot(s));
-  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-  double offset = -heights[heights.size() / 2];
+  // Start from the current plane; the first time, at the samples' median height (most candidates
+  // are planted feet). Refits start from the plane found so far, so that feet planted on a box or a
+  // step for a while (another level) are outliers instead of pulling the floor up to them.
+  double offset = 0.0;
+  if (estimate_.plane.has_value()) {
+    offset = estimate_.plane->offset_mm;
+  } else {
+    std::vector<double> heights;
+    heights.reserve(samples_.size());
+    for (const Eigen::Vector3d& s : samples_) heights.push_back(normal.dot(s));
+    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+    offset = -heights[heights.size() / 2];
+  }
   const Eigen::Matrix3d prior_term =
       options_.prior_variance_mm2 * (Eigen::Matrix3d::Identity() - prior * prior.transpose());
   for (int iteration = 0; iteration < 4; ++iteration) {
