@@ -77,6 +77,7 @@ PY
 }
 export -f run_one
 
+reused=$(find "$RESULTS" -name '*.json' | wc -l)
 start=$(date +%s)
 # Clips numbered in name order (the result files' names), run largest file first so that the
 # parallel jobs end together.
@@ -87,5 +88,5 @@ find "$DATA/bvh" -name '*.bvh' | sort | { if [ -n "${CLIPS:-}" ]; then grep -E "
 elapsed=$(( $(date +%s) - start ))
 
 python3 scripts/grounding_tables.py --data "$DATA" --results "$RESULTS" --elapsed-s "$elapsed" \
-  --jobs "$JOBS" $([ "$ONLY_DEFAULT" = 1 ] && echo --only-default) \
+  --jobs "$JOBS" --reused "$reused" $([ "$ONLY_DEFAULT" = 1 ] && echo --only-default) \
   $([ "$PRINT" = 1 ] && echo --print || echo --doc "$DOC")
