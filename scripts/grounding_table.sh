@@ -88,5 +88,6 @@ find "$DATA/bvh" -name '*.bvh' | sort | { if [ -n "${CLIPS:-}" ]; then grep -E "
 elapsed=$(( $(date +%s) - start ))
 
 python3 scripts/grounding_tables.py --data "$DATA" --results "$RESULTS" --elapsed-s "$elapsed" \
-  --jobs "$JOBS" --reused "$reused" $([ "$ONLY_DEFAULT" = 1 ] && echo --only-default) \
+  --jobs "$JOBS" --reused "$reused" --commit "$(git rev-parse --short HEAD 2>/dev/null || true)" \
+  $([ "$ONLY_DEFAULT" = 1 ] && echo --only-default) \
   $([ "$PRINT" = 1 ] && echo --print || echo --doc "$DOC")

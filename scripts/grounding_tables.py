@@ -209,7 +209,7 @@ def counts_line(rows, variant):
     return f"Of the {len(pairs)} (clip, setting) pairs {label}, meeting each threshold: " + "; ".join(parts) + "."
 
 
-def grounding_tables(rows, data, elapsed_s, jobs, reused):
+def grounding_tables(rows, data, elapsed_s, jobs, reused, commit):
     settings = []
     for r in rows:
         if r["noise"] not in settings:
@@ -220,7 +220,8 @@ def grounding_tables(rows, data, elapsed_s, jobs, reused):
     made = f"made in {elapsed_s // 60} min {elapsed_s % 60} s with {jobs} parallel jobs"
     if reused:
         made += f" ({reused} of the {len(rows)} results kept from an interrupted run)"
-    out = [f"{clips} clips × {len(settings)} noise settings ({', '.join(settings)}); {made}.", ""]
+    at = f" at commit {commit}" if commit else ""
+    out = [f"{clips} clips × {len(settings)} noise settings ({', '.join(settings)}){at}; {made}.", ""]
     for variant, title in (("fit", "Without a height (bones calibrated from P^L, `vnect fit`)"),
                            ("fit_height", "With the true stature (`vnect fit --person-height-mm <stature>`)")):
         lines = summary_rows(rows, settings, variant)
@@ -249,13 +250,14 @@ def main():
     ap.add_argument("--elapsed-s", type=int, default=0)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--reused", type=int, default=0, help="results found in KEEP, not made by this run")
+    ap.add_argument("--commit", default="", help="the commit whose back end was measured")
     ap.add_argument("--only-default", action="store_true")
     ap.add_argument("--print", action="store_true")
     ap.add_argument("--doc")
     a = ap.parse_args()
     rows = load(a.results)
     backend, holds, total = backend_table(rows, a.data)
-    grounding = None if a.only_default else grounding_tables(rows, a.data, a.elapsed_s, a.jobs, a.reused)
+    grounding = None if a.only_default else grounding_tables(rows, a.data, a.elapsed_s, a.jobs, a.reused, a.commit)
     if a.print:
         print(backend)
         if grounding:
