@@ -24,11 +24,13 @@ const SyntheticSequence& Sequence() {
 
 // One iteration = one frame through SkeletonTracker::Process, cycling through the clip (the
 // tracker is reset at the end of the clip, so a re-initialisation is included once per cycle).
+// Arguments: LM iterations; grounding (the floor, contacts and the foot-lock solve) on or off.
 void BM_SkeletonTrackerProcess(benchmark::State& state) {
   const SyntheticSequence& sequence = Sequence();
   SkeletonTrackerOptions options;
   options.camera = sequence.camera;
   options.fitter.max_iterations = static_cast<int>(state.range(0));
+  options.grounding.enabled = state.range(1) != 0;
   auto tracker = SkeletonTracker::Create(options).value();
   size_t i = 0;
   for (auto _ : state) {
@@ -41,7 +43,10 @@ void BM_SkeletonTrackerProcess(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SkeletonTrackerProcess)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkeletonTrackerProcess)
+    ->ArgsProduct({{5, 10}, {0, 1}})
+    ->ArgNames({"iterations", "grounding"})
+    ->Unit(benchmark::kMicrosecond);
 
 // The raw per-frame baseline (`vnect fit --raw`): the closed-form root only.
 void BM_RawBaseline(benchmark::State& state) {
