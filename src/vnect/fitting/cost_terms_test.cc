@@ -1,8 +1,8 @@
 #include "vnect/fitting/cost_terms.h"
 
-#include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
+#include "vnect/fitting/cost_test_util.h"
 #include "vnect/fitting/test_util.h"
 
 namespace vnect::fitting {
@@ -26,26 +26,6 @@ class CostTermsTest : public ::testing::Test {
     }
   }
 
-  // Ceres' cost (1/2 Σ r²) of a term at x.
-  static double Cost(const ceres::CostFunction& term, const PoseParams& x) {
-    std::vector<double> r(term.num_residuals());
-    const double* parameters[] = {x.data()};
-    EXPECT_TRUE(term.Evaluate(parameters, r.data(), nullptr));
-    double sum = 0;
-    for (double v : r) sum += v * v;
-    return 0.5 * sum;
-  }
-
-  static void ExpectGradientsMatch(const ceres::CostFunction& term, const PoseParams& x) {
-    ceres::NumericDiffOptions numeric_options;
-    numeric_options.relative_step_size = 1e-7;
-    const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
-    ceres::GradientChecker checker(&term, no_manifolds, numeric_options);
-    ceres::GradientChecker::ProbeResults results;
-    const double* parameters[] = {x.data()};
-    EXPECT_TRUE(checker.Probe(parameters, 1e-5, &results)) << results.error_log;
-  }
-
   std::mt19937 rng_;
   PoseModel model_;
   PinholeCamera camera_;
@@ -55,31 +35,31 @@ class CostTermsTest : public ::testing::Test {
 
 TEST_F(CostTermsTest, IkIsZeroAtTheTargetAndWeighted) {
   IkCost ik(&model_, &target_, kLeftWrist, 2.0);
-  EXPECT_NEAR(Cost(ik, x_), 0.0, 1e-12);
+  EXPECT_NEAR(testing::TermCost(ik, x_), 0.0, 1e-12);
   // Moving the root alone does not change a root-relative term.
   PoseParams shifted = x_;
   shifted.head<3>() += Eigen::Vector3d(100, 50, 300);
-  EXPECT_NEAR(Cost(ik, shifted), 0.0, 1e-12);
+  EXPECT_NEAR(testing::TermCost(ik, shifted), 0.0, 1e-12);
   // A 10 mm error on one joint costs 1/2 · ω · c · 100.
   target_.joints_3d_mm[kLeftWrist].x() += 10.0;
   target_.joints_3d_weight[kLeftWrist] = 0.5;
-  EXPECT_NEAR(Cost(ik, x_), 0.5 * 2.0 * 0.5 * 100.0, 1e-9);
+  EXPECT_NEAR(testing::TermCost(ik, x_), 0.5 * 2.0 * 0.5 * 100.0, 1e-9);
   // Confidence 0 drops the joint.
   target_.joints_3d_weight[kLeftWrist] = 0.0;
-  EXPECT_NEAR(Cost(ik, x_), 0.0, 1e-12);
-  ExpectGradientsMatch(ik, x_);
+  EXPECT_NEAR(testing::TermCost(ik, x_), 0.0, 1e-12);
+  testing::ExpectGradientsMatch(ik, x_);
 }
 
 TEST_F(CostTermsTest, ProjectionIsZeroAtTheKeypointsAndSeesTheRoot) {
   ProjectionCost proj(&model_, &camera_, &target_, kHeadTop, 44.0);
-  EXPECT_NEAR(Cost(proj, x_), 0.0, 1e-12);
+  EXPECT_NEAR(testing::TermCost(proj, x_), 0.0, 1e-12);
   target_.keypoints_px[kHeadTop].y() += 3.0;
-  EXPECT_NEAR(Cost(proj, x_), 0.5 * 44.0 * 9.0, 1e-6);
+  EXPECT_NEAR(testing::TermCost(proj, x_), 0.5 * 44.0 * 9.0, 1e-6);
   target_.keypoints_px[kHeadTop].y() -= 3.0;
   PoseParams shifted = x_;
   shifted[0] += 50.0;
-  EXPECT_GT(Cost(proj, shifted), 1.0);
-  ExpectGradientsMatch(proj, shifted);
+  EXPECT_GT(testing::TermCost(proj, shifted), 1.0);
+  testing::ExpectGradientsMatch(proj, shifted);
   // Behind the camera the evaluation fails, so the solver rejects the step.
   PoseParams behind = x_;
   behind[2] = -100.0;
@@ -96,7 +76,7 @@ TEST_F(CostTermsTest, ProjectionIsZeroAtTheKeypointsAndSeesTheRoot) {
 TEST_F(CostTermsTest, SmoothnessPenalisesRootRelativeDeviationFromConstantVelocity) {
   TemporalTarget temporal;
   SmoothnessCost smooth(&model_, &temporal, 0.07);
-  EXPECT_EQ(Cost(smooth, x_), 0.0);  // Inactive without history.
+  EXPECT_EQ(testing::TermCost(smooth, x_), 0.0);  // Inactive without history.
   const Joints3D p = model_.Positions(x_.data());
   temporal.has_previous = temporal.has_before_previous = true;
   // The root is still; every other joint moves at a constant (5, 0, 0) mm per frame relative to
@@ -106,41 +86,41 @@ TEST_F(CostTermsTest, SmoothnessPenalisesRootRelativeDeviationFromConstantVeloci
     temporal.previous_mm[j] = p[j] - step;
     temporal.before_previous_mm[j] = p[j] - 2.0 * step;
   }
-  EXPECT_NEAR(Cost(smooth, x_), 0.0, 1e-9);
+  EXPECT_NEAR(testing::TermCost(smooth, x_), 0.0, 1e-9);
   // A missed frame (Δt doubled): constant velocity predicts twice the step.
   temporal.dt_ratio = 2.0;
-  EXPECT_NEAR(Cost(smooth, x_), 0.5 * 0.07 * (kNumJoints - 1) * 25.0, 1e-6);
-  ExpectGradientsMatch(smooth, x_);
+  EXPECT_NEAR(testing::TermCost(smooth, x_), 0.5 * 0.07 * (kNumJoints - 1) * 25.0, 1e-6);
+  testing::ExpectGradientsMatch(smooth, x_);
   // The whole body accelerating (the root's motion) costs nothing: that is the RootFilter's job.
   for (int j = 0; j < kNumJoints; ++j) {
     temporal.previous_mm[j] = p[j] - Eigen::Vector3d(0, 0, 40);
     temporal.before_previous_mm[j] = p[j] - Eigen::Vector3d(0, 0, 50);
   }
-  EXPECT_NEAR(Cost(smooth, x_), 0.0, 1e-9);
-  ExpectGradientsMatch(smooth, x_);
+  EXPECT_NEAR(testing::TermCost(smooth, x_), 0.0, 1e-9);
+  testing::ExpectGradientsMatch(smooth, x_);
 }
 
 TEST_F(CostTermsTest, DepthPenalisesOnlyZVelocity) {
   TemporalTarget temporal;
   DepthCost depth(&model_, &temporal, 0.11);
-  EXPECT_EQ(Cost(depth, x_), 0.0);
+  EXPECT_EQ(testing::TermCost(depth, x_), 0.0);
   const Joints3D p = model_.Positions(x_.data());
   temporal.has_previous = true;
   for (int j = 0; j < kNumJoints; ++j) temporal.previous_mm[j] = p[j] - Eigen::Vector3d(40, -30, 0);
-  EXPECT_NEAR(Cost(depth, x_), 0.0, 1e-9);  // x and y motion are free.
+  EXPECT_NEAR(testing::TermCost(depth, x_), 0.0, 1e-9);  // x and y motion are free.
   for (int j = 0; j < kNumJoints; ++j) temporal.previous_mm[j] = p[j] - Eigen::Vector3d(0, 0, 20);
-  EXPECT_NEAR(Cost(depth, x_), 0.5 * 0.11 * kNumJoints * 400.0, 1e-6);
-  ExpectGradientsMatch(depth, x_);
+  EXPECT_NEAR(testing::TermCost(depth, x_), 0.5 * 0.11 * kNumJoints * 400.0, 1e-6);
+  testing::ExpectGradientsMatch(depth, x_);
 }
 
 TEST_F(CostTermsTest, RotationPriorIsTheSquaredOffsetFromTheReference) {
   RotationPriorCost prior(100.0);
   PoseParams x = x_;
   x.tail<3 * kNumRotatedJoints>().setZero();
-  EXPECT_EQ(Cost(prior, x), 0.0);
+  EXPECT_EQ(testing::TermCost(prior, x), 0.0);
   x[3] = 0.1;
-  EXPECT_NEAR(Cost(prior, x), 0.5 * 100.0 * 0.01, 1e-12);
-  ExpectGradientsMatch(prior, x_);
+  EXPECT_NEAR(testing::TermCost(prior, x), 0.5 * 100.0 * 0.01, 1e-12);
+  testing::ExpectGradientsMatch(prior, x_);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #include "vnect/fitting/ground_cost_terms.h"
 
-#include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
+#include "vnect/fitting/cost_test_util.h"
 #include "vnect/fitting/test_util.h"
 
 namespace vnect::fitting {
@@ -15,25 +15,6 @@ class GroundCostTermsTest : public ::testing::Test {
     x_ = testing::RandomParams(rng_, 0.3);
   }
 
-  static double Cost(const ceres::CostFunction& term, const PoseParams& x) {
-    std::vector<double> r(term.num_residuals());
-    const double* parameters[] = {x.data()};
-    EXPECT_TRUE(term.Evaluate(parameters, r.data(), nullptr));
-    double sum = 0;
-    for (double v : r) sum += v * v;
-    return 0.5 * sum;
-  }
-
-  static void ExpectGradientsMatch(const ceres::CostFunction& term, const PoseParams& x) {
-    ceres::NumericDiffOptions numeric_options;
-    numeric_options.relative_step_size = 1e-7;
-    const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
-    ceres::GradientChecker checker(&term, no_manifolds, numeric_options);
-    ceres::GradientChecker::ProbeResults results;
-    const double* parameters[] = {x.data()};
-    EXPECT_TRUE(checker.Probe(parameters, 1e-5, &results)) << results.error_log;
-  }
-
   std::mt19937 rng_;
   PoseModel model_;
   PoseParams x_;
@@ -43,16 +24,16 @@ TEST_F(GroundCostTermsTest, FootLockPullsThePointToItsAnchorWithTheBlendedWeight
   Eigen::Vector3d anchor = model_.Positions(x_.data())[kLeftToe];
   double blend = 0.5;
   FootLockCost lock(&model_, kLeftToe, &anchor, &blend, 100.0);
-  EXPECT_NEAR(Cost(lock, x_), 0.0, 1e-12);
+  EXPECT_NEAR(testing::TermCost(lock, x_), 0.0, 1e-12);
   anchor.y() += 4.0;
-  EXPECT_NEAR(Cost(lock, x_), 0.5 * 100.0 * 0.5 * 16.0, 1e-9);
+  EXPECT_NEAR(testing::TermCost(lock, x_), 0.5 * 100.0 * 0.5 * 16.0, 1e-9);
   // Unlike E_IK it is global: moving the root moves the foot away from its anchor.
   PoseParams shifted = x_;
   shifted[2] += 10.0;
-  EXPECT_GT(Cost(lock, shifted), Cost(lock, x_));
-  ExpectGradientsMatch(lock, x_);
+  EXPECT_GT(testing::TermCost(lock, shifted), testing::TermCost(lock, x_));
+  testing::ExpectGradientsMatch(lock, x_);
   blend = 0.0;
-  EXPECT_NEAR(Cost(lock, x_), 0.0, 1e-12);
+  EXPECT_NEAR(testing::TermCost(lock, x_), 0.0, 1e-12);
 }
 
 TEST_F(GroundCostTermsTest, FloorIsAOneSidedWall) {
@@ -62,29 +43,29 @@ TEST_F(GroundCostTermsTest, FloorIsAOneSidedWall) {
   // The floor 30 mm below the toe: no cost.
   GroundPlane floor{up, -up.dot(toe) + 30.0};
   FloorCost wall(&model_, kRightToe, &floor, &min_height_mm, 100.0);
-  EXPECT_EQ(Cost(wall, x_), 0.0);
+  EXPECT_EQ(testing::TermCost(wall, x_), 0.0);
   // The floor 20 mm above the toe: the toe is 20 mm through it.
   floor.offset_mm = -up.dot(toe) - 20.0;
-  EXPECT_NEAR(Cost(wall, x_), 0.5 * 100.0 * 400.0, 1e-6);
+  EXPECT_NEAR(testing::TermCost(wall, x_), 0.5 * 100.0 * 400.0, 1e-6);
   // GradientChecker differentiates by Ridders' method, whose first steps are 1 % of each
   // parameter (32 mm of the root's depth here): probe away from the kink on both sides.
   floor.offset_mm = -up.dot(toe) - 300.0;
-  ExpectGradientsMatch(wall, x_);
+  testing::ExpectGradientsMatch(wall, x_);
   floor.offset_mm = -up.dot(toe) + 300.0;
-  ExpectGradientsMatch(wall, x_);
+  testing::ExpectGradientsMatch(wall, x_);
   // A wall at 50 mm (an ankle's) with the floor 30 mm below: 20 mm short.
   floor.offset_mm = -up.dot(toe) + 30.0;
   min_height_mm = 50.0;
-  EXPECT_NEAR(Cost(wall, x_), 0.5 * 100.0 * 400.0, 1e-6);
+  EXPECT_NEAR(testing::TermCost(wall, x_), 0.5 * 100.0 * 400.0, 1e-6);
 }
 
 TEST_F(GroundCostTermsTest, RootPriorWeighsEachAxisByItsSigma) {
   Eigen::Vector3d prior = x_.head<3>();
   RootPriorCost root(&prior, Eigen::Vector3d(2.0, 2.0, 50.0));
-  EXPECT_NEAR(Cost(root, x_), 0.0, 1e-12);
+  EXPECT_NEAR(testing::TermCost(root, x_), 0.0, 1e-12);
   prior += Eigen::Vector3d(2.0, 0.0, 100.0);  // 1 σ across, 2 σ in depth.
-  EXPECT_NEAR(Cost(root, x_), 0.5 * (1.0 + 4.0), 1e-9);
-  ExpectGradientsMatch(root, x_);
+  EXPECT_NEAR(testing::TermCost(root, x_), 0.5 * (1.0 + 4.0), 1e-9);
+  testing::ExpectGradientsMatch(root, x_);
 }
 
 }  // namespace

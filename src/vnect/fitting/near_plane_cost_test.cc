@@ -1,7 +1,8 @@
 #include "vnect/fitting/near_plane_cost.h"
 
-#include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
+
+#include "vnect/fitting/cost_test_util.h"
 
 #include "vnect/fitting/test_util.h"
 
@@ -34,12 +35,7 @@ TEST(NearPlaneCost, IsZeroInFrontAndPushesJointsBackBeyondThePlane) {
   // The analytic Jacobian matches numeric derivatives where the barrier is smooth: every joint
   // beyond the plane (at the kink z = 100 mm a central difference sees half the slope).
   x[2] = -500.0;
-  ceres::NumericDiffOptions numeric_options;
-  numeric_options.relative_step_size = 1e-7;
-  const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
-  ceres::GradientChecker checker(&cost, no_manifolds, numeric_options);
-  ceres::GradientChecker::ProbeResults results;
-  EXPECT_TRUE(checker.Probe(parameters, 1e-5, &results)) << results.error_log;
+  testing::ExpectGradientsMatch(cost, x);
 }
 
 }  // namespace

@@ -2,8 +2,9 @@
 
 #include <cstdio>
 
-#include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
+
+#include "vnect/fitting/cost_test_util.h"
 
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/fitting/test_util.h"
@@ -57,11 +58,7 @@ TEST(PosePriorCost, IsZeroAtTheTargetAndMatchesNumericDerivatives) {
   EXPECT_NEAR(r[3 * i], std::sqrt(target.weight[j]) *
                             (x[3 + 3 * i] - LogSO3(model.reference()[j].transpose() *
                                                    target.rotations[j])[0]), 1e-9);
-  ceres::NumericDiffOptions numeric_options;
-  const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
-  ceres::GradientChecker checker(&cost, no_manifolds, numeric_options);
-  ceres::GradientChecker::ProbeResults results;
-  EXPECT_TRUE(checker.Probe(parameters, 1e-7, &results)) << results.error_log;
+  testing::ExpectGradientsMatch(cost, x, 1e-7);
 }
 
 TEST(NeutralPose, StandsSitsAndHangsTheArms) {
