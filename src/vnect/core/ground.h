@@ -42,6 +42,8 @@ struct GroundEstimate {
 inline constexpr int kNumFootPoints = 4;
 inline constexpr std::array<Joint, kNumFootPoints> kFootJoints = {kRightAnkle, kRightToe,
                                                                   kLeftAnkle, kLeftToe};
+// The toes' indices in kFootJoints (the points that define the floor, GroundPlane).
+inline constexpr std::array<int, 2> kToeFootPoints = {1, 3};
 // Per foot point of kFootJoints: planted on the floor in this frame.
 using FootContacts = std::array<bool, kNumFootPoints>;
 

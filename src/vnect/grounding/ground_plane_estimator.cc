@@ -70,10 +70,9 @@ void GroundPlaneEstimator::Add(const Joints3D& pose_in_cam,
   }
 
   const Eigen::Vector3d up = estimate_.plane.has_value() ? estimate_.plane->normal : UpPrior();
-  constexpr std::array<int, 2> kToes = {1, 3};  // In kFootJoints.
   double lowest = std::numeric_limits<double>::infinity();
-  for (int i : kToes) lowest = std::min(lowest, up.dot(pose_in_cam[kFootJoints[i]]));
-  for (int i : kToes) {
+  for (int i : kToeFootPoints) lowest = std::min(lowest, up.dot(pose_in_cam[kFootJoints[i]]));
+  for (int i : kToeFootPoints) {
     const Eigen::Vector3d& toe = pose_in_cam[kFootJoints[i]];
     // Only a still toe near the lower one: a still foot held in the air is no floor.
     if (!(speed_mm_per_s[i] < options_.still_speed_mm_per_s)) continue;
