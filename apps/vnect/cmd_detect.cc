@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -36,17 +37,18 @@ StatusOr<cv::Mat> ReadImage(const std::string& path) {
   return image;
 }
 
-// The fields every network gives: image_size, detected, keypoints_2d, joints_3d.
-nlohmann::json JointsJson(const cv::Mat& image, const PoseEstimate& estimate) {
+// The fields every network gives: image_size, detected, keypoints_2d, joints_3d; `person` is
+// nullptr when nobody was found.
+nlohmann::json JointsJson(const cv::Mat& image, const PersonEstimate* person) {
   nlohmann::json j;
   j["image_size"] = {image.cols, image.rows};
-  j["detected"] = estimate.detected;
+  j["detected"] = person != nullptr;
   nlohmann::json keypoints = nlohmann::json::array(), joints = nlohmann::json::array();
-  if (estimate.detected) {
+  if (person != nullptr) {
     for (int i = 0; i < kNumJoints; ++i) {
-      const Keypoint2D& k = estimate.keypoints_2d[i];
+      const Keypoint2D& k = person->keypoints_2d[i];
       keypoints.push_back({k.px.x(), k.px.y(), k.confidence});
-      const Eigen::Vector3d& p = estimate.joints_3d_mm[i];
+      const Eigen::Vector3d& p = person->joints_3d_mm[i];
       joints.push_back({p.x(), p.y(), p.z()});
     }
   }
@@ -74,8 +76,8 @@ Status WriteDrawing(const cv::Mat& drawing, const std::string& draw_path) {
 }
 
 nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult& result,
-                          const PoseEstimate& estimate) {
-  nlohmann::json j = JointsJson(image, estimate);
+                          const PersonEstimate* person) {
+  nlohmann::json j = JointsJson(image, person);
   nlohmann::json landmarks = nlohmann::json::array(), world = nlohmann::json::array();
   if (result.detected) {
     for (const blazepose::Landmark& l : result.landmarks) {
@@ -94,15 +96,16 @@ Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& opt
   VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(options));
   VNECT_ASSIGN_OR_RETURN(const blazepose::BlazePoseResult result,
                          regressor->ProcessFrame(image, /*timestamp_us=*/0));
-  PoseEstimate estimate;
-  estimate.detected = result.detected;
+  PersonEstimate person;
   if (result.detected) {
-    blazepose::LandmarksToJoints(result.landmarks, result.world_landmarks, &estimate.keypoints_2d,
-                                 &estimate.joints_3d_mm);
+    blazepose::LandmarksToJoints(result.landmarks, result.world_landmarks, &person.keypoints_2d,
+                                 &person.joints_3d_mm);
   }
-  if (!json_path.empty()) VNECT_RETURN_IF_ERROR(WriteJson(ResultJson(image, result, estimate), json_path));
+  const PersonEstimate* found = result.detected ? &person : nullptr;
+  if (!json_path.empty()) VNECT_RETURN_IF_ERROR(WriteJson(ResultJson(image, result, found), json_path));
   if (!draw_path.empty()) {
-    VNECT_RETURN_IF_ERROR(WriteDrawing(blazepose::DrawBlazePose(image, result, estimate), draw_path));
+    VNECT_RETURN_IF_ERROR(
+        WriteDrawing(blazepose::DrawBlazePose(image, result, person.keypoints_2d), draw_path));
   }
   if (result.detected) {
     std::printf("%s: person found (detector score %.3f, pose presence %.3f), %dx%d\n",
@@ -121,27 +124,29 @@ Status RunLocationMap(const std::string& image_path, const std::string& spec,
                       const std::string& draw_path) {
   VNECT_ASSIGN_OR_RETURN(const cv::Mat image, ReadImage(image_path));
   VNECT_ASSIGN_OR_RETURN(auto regressor, CreatePoseRegressor(spec, factory_options));
-  VNECT_ASSIGN_OR_RETURN(const PoseEstimate estimate, regressor->Process(image, /*timestamp_us=*/0));
+  VNECT_ASSIGN_OR_RETURN(const std::vector<PersonEstimate> people,
+                         regressor->Process(image, /*timestamp_us=*/0));
+  const PersonEstimate* person = people.empty() ? nullptr : &people.front();
   if (!json_path.empty()) {
-    nlohmann::json j = JointsJson(image, estimate);
-    if (estimate.detected) {
-      j["box"] = {estimate.box.x_min, estimate.box.y_min, estimate.box.x_max, estimate.box.y_max};
+    nlohmann::json j = JointsJson(image, person);
+    if (person != nullptr) {
+      j["box"] = {person->box.x_min, person->box.y_min, person->box.x_max, person->box.y_max};
     }
     VNECT_RETURN_IF_ERROR(WriteJson(j, json_path));
   }
   if (!draw_path.empty()) {
     SkeletonPose pose;
-    if (estimate.detected) {
+    if (person != nullptr) {
       pose.state = TrackingState::kDetected;
-      pose.keypoints_2d = estimate.keypoints_2d;
-      pose.box = estimate.box;
-      pose.joints_3d_mm = estimate.joints_3d_mm;
+      pose.keypoints_2d = person->keypoints_2d;
+      pose.box = person->box;
+      pose.joints_3d_mm = person->joints_3d_mm;
     }
     VNECT_RETURN_IF_ERROR(
         WriteDrawing(DrawOverlay(image, pose, nullptr, OverlayOptions{}), draw_path));
   }
   std::printf("%s: %s (%s), %dx%d\n", image_path.c_str(),
-              estimate.detected ? "person found" : "no person found", regressor->name().c_str(),
+              person != nullptr ? "person found" : "no person found", regressor->name().c_str(),
               image.cols, image.rows);
   return OkStatus();
 }

@@ -1,5 +1,7 @@
 #include "vnect/output/bvh_sink.h"
 
+#include "vnect/output/single_person.h"
+
 
 namespace vnect {
 
@@ -24,9 +26,15 @@ Status BvhSink::WritePending(const FrameTransform& bvh_from_camera) {
 }
 
 Status BvhSink::Write(const FrameResult& result) {
-  CHECK(result.skeleton != nullptr) << "a frame result without its skeleton";
-  skeleton_ = result.skeleton;
-  const SkeletonPose& pose = result.pose;
+  // The hierarchy is the person's skeleton as it ended; a frame with nobody keeps the last one.
+  const PersonResult* person = SinglePerson(result);
+  if (person != nullptr) {
+    skeleton_ = person->skeleton;
+  } else if (skeleton_ == nullptr) {
+    skeleton_ = result.new_person_skeleton;
+  }
+  CHECK(skeleton_ != nullptr) << "a frame result without its skeleton";
+  const SkeletonPose pose = SinglePersonPose(result);
   Status status;
   if (floor_frame_ && !floor_known_) {
     if (!pose.world_from_camera.has_value()) {

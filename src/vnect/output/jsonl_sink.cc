@@ -1,6 +1,7 @@
 #include "vnect/output/jsonl_sink.h"
 
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/output/single_person.h"
 
 namespace vnect {
 
@@ -10,7 +11,7 @@ StatusOr<std::unique_ptr<JsonlSink>> JsonlSink::Open(const std::string& path) {
 }
 
 Status JsonlSink::Write(const FrameResult& result) {
-  WritePoseLine(result.pose, file_.stream());
+  WritePoseLine(SinglePersonPose(result), file_.stream());
   return OkStatus();
 }
 

@@ -4,6 +4,8 @@
 
 #include <opencv2/highgui.hpp>
 
+#include "vnect/output/single_person.h"
+
 namespace vnect {
 
 StatusOr<std::unique_ptr<OverlayVideoSink>> OverlayVideoSink::Open(const std::string& path,
@@ -16,7 +18,8 @@ StatusOr<std::unique_ptr<OverlayVideoSink>> OverlayVideoSink::Open(const std::st
 }
 
 Status OverlayVideoSink::Write(const FrameResult& result) {
-  return writer_->Write(DrawOverlay(result.frame.bgr, result.pose, result.camera.get(), options_));
+  return writer_->Write(
+      DrawOverlay(result.frame.bgr, SinglePersonPose(result), result.camera.get(), options_));
 }
 
 Status OverlayVideoSink::Finish() {
@@ -54,7 +57,7 @@ WindowSink::~WindowSink() {
 
 Status WindowSink::Write(const FrameResult& result) {
   const cv::Mat picture =
-      DrawOverlay(result.frame.bgr, result.pose, result.camera.get(), options_);
+      DrawOverlay(result.frame.bgr, SinglePersonPose(result), result.camera.get(), options_);
   if (!window_open_) {
     cv::namedWindow(title_, cv::WINDOW_AUTOSIZE);
     window_open_ = true;

@@ -19,6 +19,8 @@ fs::path TempDir(const std::string& name) { return testing::FreshTempDir("output
 
 const StreamInfo kStream{.fps = 25.0, .frame_size = cv::Size(160, 120)};
 
+// Frame `index` with one person in view (tracked) or nobody; `skeleton` is the person's and the
+// one a new person would start with.
 FrameResult ResultAt(int64_t index, bool tracked,
                      std::shared_ptr<const Skeleton> skeleton =
                          std::make_shared<const Skeleton>(*Skeleton::Default())) {
@@ -26,20 +28,22 @@ FrameResult ResultAt(int64_t index, bool tracked,
   result.frame.index = index;
   result.frame.timestamp_us = index * 40000;
   result.frame.bgr = cv::Mat(120, 160, CV_8UC3, cv::Scalar(255, 255, 255));
-  result.skeleton = std::move(skeleton);
+  result.new_person_skeleton = skeleton;
   result.camera = std::make_shared<const PinholeCamera>(500, 500, 80, 60, 160, 120);
-  result.pose.frame = index;
-  result.pose.timestamp_us = index * 40000;
-  result.pose.state = tracked ? TrackingState::kTracked : TrackingState::kUntracked;
-  if (tracked) {
-    for (int j = 0; j < kNumJoints; ++j) {
-      result.pose.joints_3d_mm[j] = Eigen::Vector3d(10.0 * j, 50.0 * j - 500, 0);
-      result.pose.joints_3d_global_mm[j] = result.pose.joints_3d_mm[j] + Eigen::Vector3d(0, 0, 4000);
-    }
-    result.pose.root_mm = Eigen::Vector3d(0, 0, 4000);
-    result.pose.joint_rotations.fill(Eigen::Quaterniond::Identity());
-    result.pose.keypoints_2d = Keypoints2D{};
+  if (!tracked) return result;
+  PersonResult& person = result.people.emplace_back();
+  person.skeleton = std::move(skeleton);
+  SkeletonPose& pose = person.pose;
+  pose.frame = index;
+  pose.timestamp_us = index * 40000;
+  pose.state = TrackingState::kTracked;
+  for (int j = 0; j < kNumJoints; ++j) {
+    pose.joints_3d_mm[j] = Eigen::Vector3d(10.0 * j, 50.0 * j - 500, 0);
+    pose.joints_3d_global_mm[j] = pose.joints_3d_mm[j] + Eigen::Vector3d(0, 0, 4000);
   }
+  pose.root_mm = Eigen::Vector3d(0, 0, 4000);
+  pose.joint_rotations.fill(Eigen::Quaterniond::Identity());
+  pose.keypoints_2d = Keypoints2D{};
   return result;
 }
 
@@ -64,6 +68,8 @@ TEST(OpenRunOutputs, WritesEveryFrameToEachOutputOnFinish) {
   ASSERT_TRUE(poses.ok()) << poses.status().ToString();
   ASSERT_EQ(poses->size(), 6u);
   EXPECT_EQ((*poses)[3].state, TrackingState::kUntracked);
+  EXPECT_EQ((*poses)[3].frame, 3) << "a frame with nobody is still a line, with its index";
+  EXPECT_EQ((*poses)[3].timestamp_us, 3 * 40000);
   EXPECT_EQ((*poses)[4].state, TrackingState::kTracked);
   EXPECT_NEAR((*poses)[4].joints_3d_global_mm[20].z(), 4000.0, 1e-6);
 
@@ -77,7 +83,8 @@ TEST(OpenRunOutputs, WritesEveryFrameToEachOutputOnFinish) {
   EXPECT_EQ((*video)->frame_size(), cv::Size(160, 120));
 }
 
-// The BVH's rest pose is the skeleton the frames carry, as it ended (calibration replaced it).
+// The BVH's rest pose is the person's skeleton as it ended (calibration replaced it), also when
+// nobody is in view at the end.
 TEST(OpenRunOutputs, BvhTakesTheSkeletonFromTheFrames) {
   fs::path dir = TempDir("skeleton");
   RunOutputsOptions options;
@@ -89,12 +96,31 @@ TEST(OpenRunOutputs, BvhTakesTheSkeletonFromTheFrames) {
   for (int i = 0; i < 4; ++i) {
     ASSERT_TRUE((*outputs)->Write(ResultAt(i, true, i < 2 ? provisional : calibrated)).ok());
   }
+  ASSERT_TRUE((*outputs)->Write(ResultAt(4, /*tracked=*/false, provisional)).ok());
   ASSERT_TRUE((*outputs)->Finish().ok());
   auto bvh = ReadBvh(options.bvh_path);
   ASSERT_TRUE(bvh.ok()) << bvh.status().ToString();
   const int elbow = bvh->FindJoint("r_elbow");
   ASSERT_GE(elbow, 0);
   EXPECT_NEAR(bvh->joints[elbow].offset.norm(), 0.1 * calibrated->bone_length_mm(kRightElbow), 1e-5);
+}
+
+// With nobody ever in view the BVH is the skeleton a person would have had, held in its rest pose.
+TEST(OpenRunOutputs, BvhOfNobodyHasTheNewPersonSkeleton) {
+  fs::path dir = TempDir("nobody");
+  RunOutputsOptions options;
+  options.bvh_path = (dir / "motion.bvh").string();
+  auto outputs = OpenRunOutputs(options, kStream);
+  ASSERT_TRUE(outputs.ok()) << outputs.status().ToString();
+  auto skeleton = std::make_shared<const Skeleton>(*Skeleton::Default(1850.0));
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE((*outputs)->Write(ResultAt(i, false, skeleton)).ok());
+  ASSERT_TRUE((*outputs)->Finish().ok());
+  auto bvh = ReadBvh(options.bvh_path);
+  ASSERT_TRUE(bvh.ok()) << bvh.status().ToString();
+  EXPECT_EQ(bvh->num_frames(), 3);
+  const int elbow = bvh->FindJoint("r_elbow");
+  ASSERT_GE(elbow, 0);
+  EXPECT_NEAR(bvh->joints[elbow].offset.norm(), 0.1 * skeleton->bone_length_mm(kRightElbow), 1e-5);
 }
 
 TEST(OpenRunOutputs, UnwritablePathFailsAtOpenAndLeavesNothing) {

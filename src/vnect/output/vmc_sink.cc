@@ -1,6 +1,7 @@
 #include "vnect/output/vmc_sink.h"
 
 #include "vnect/geometry/output_frames.h"
+#include "vnect/output/single_person.h"
 
 namespace vnect {
 
@@ -10,8 +11,10 @@ StatusOr<std::unique_ptr<VmcSink>> VmcSink::Open(const VmcSenderOptions& options
 }
 
 Status VmcSink::Write(const FrameResult& result) {
-  CHECK(result.skeleton != nullptr) << "a frame result without its skeleton";
-  sender_->Send(result.pose, *result.skeleton, UnityFromCamera());
+  const PersonResult* person = SinglePerson(result);
+  const Skeleton* skeleton = person ? person->skeleton.get() : result.new_person_skeleton.get();
+  CHECK(skeleton != nullptr) << "a frame result without its skeleton";
+  sender_->Send(SinglePersonPose(result), *skeleton, UnityFromCamera());
   return OkStatus();
 }
 

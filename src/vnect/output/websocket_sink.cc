@@ -1,6 +1,7 @@
 #include "vnect/output/websocket_sink.h"
 
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/output/single_person.h"
 
 namespace vnect {
 
@@ -11,7 +12,7 @@ StatusOr<std::unique_ptr<WebSocketSink>> WebSocketSink::Open(
 }
 
 Status WebSocketSink::Write(const FrameResult& result) {
-  server_->Broadcast([&] { return PoseToJson(result.pose).dump(); });
+  server_->Broadcast([&] { return PoseToJson(SinglePersonPose(result)).dump(); });
   return OkStatus();
 }
 

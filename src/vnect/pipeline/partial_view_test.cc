@@ -14,6 +14,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "vnect/core/testing/temp_dir.h"
+#include "vnect/output/single_person.h"
 #include "vnect/pipeline/run_job.h"
 #include "vnect/video/frame_source.h"
 
@@ -36,7 +37,7 @@ std::vector<SkeletonPose> RunPoses(const std::string& input, const std::string& 
   std::vector<SkeletonPose> poses;
   PipelineSummary summary;
   const Status status = (*job)->Run(
-      [&](const FrameResult& r, const PipelineSummary&) { poses.push_back(r.pose); }, &summary);
+      [&](const FrameResult& r, const PipelineSummary&) { poses.push_back(SinglePersonPose(r)); }, &summary);
   EXPECT_TRUE(status.ok()) << status.ToString();
   return poses;
 }

@@ -1,5 +1,6 @@
 #include "vnect/pipeline/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -21,11 +22,18 @@ struct DecodedFrame {
   std::chrono::steady_clock::time_point decode_start;
 };
 
-// A processed frame on its way to the sink.
+// A processed frame on its way to the sink, with the processor's loss count after it.
 struct ProcessedFrame {
   FrameResult result;
   std::chrono::steady_clock::time_point decode_start;
+  int64_t losses = 0;
 };
+
+bool AnyoneTracked(const FrameResult& result) {
+  return std::any_of(result.people.begin(), result.people.end(), [](const PersonResult& person) {
+    return person.pose.state != TrackingState::kUntracked;
+  });
+}
 
 // The first error any thread reports wins; later ones are consequences of stopping.
 class FirstError {
@@ -108,64 +116,10 @@ std::string PipelineSummary::Report() const {
 }
 
 StatusOr<std::unique_ptr<Pipeline>> Pipeline::Create(const PipelineOptions& options,
-                                                     std::unique_ptr<PoseRegressor> regressor,
-                                                     std::unique_ptr<PoseBackEnd> back_end) {
+                                                     std::unique_ptr<FrameProcessor> processor) {
   VNECT_RETURN_IF_ERROR(options.Validate());
-  if (regressor == nullptr || back_end == nullptr) {
-    return InvalidArgumentError("Pipeline needs a regressor and a back end");
-  }
-  return std::unique_ptr<Pipeline>(
-      new Pipeline(options, std::move(regressor), std::move(back_end)));
-}
-
-std::shared_ptr<const Skeleton> Pipeline::CurrentSkeleton() {
-  const Skeleton& current = back_end_->skeleton();
-  if (skeleton_ == nullptr || skeleton_->rest_offsets() != current.rest_offsets()) {
-    skeleton_ = std::make_shared<const Skeleton>(current);
-  }
-  return skeleton_;
-}
-
-Status Pipeline::ProcessFrame(FrameResult& result) {
-  const Frame& frame = result.frame;
-  Stopwatch watch;
-  VNECT_ASSIGN_OR_RETURN(result.estimate, regressor_->Process(frame.bgr, frame.timestamp_us));
-  result.times.regressor_us = watch.ElapsedMicros();
-
-  SkeletonPose& pose = result.pose;
-  if (!result.estimate.detected) {
-    // Nobody in view: report the frame as untracked rather than invent a skeleton, and make the
-    // back end start afresh when the person comes back (its filters and warm start would
-    // otherwise pull the new pose towards the one before the loss).
-    pose = SkeletonPose();
-    pose.frame = frame.index;
-    pose.timestamp_us = frame.timestamp_us;
-    pose.state = TrackingState::kUntracked;
-    if (tracking_) {
-      back_end_->Reset();
-      ++losses_;
-    }
-    tracking_ = false;
-  } else {
-    Observation observation;
-    observation.frame = frame.index;
-    observation.timestamp_us = frame.timestamp_us;
-    observation.image_size = Eigen::Vector2i(frame.bgr.cols, frame.bgr.rows);
-    observation.keypoints_2d = result.estimate.keypoints_2d;
-    observation.joints_3d_mm = result.estimate.joints_3d_mm;
-    watch.Restart();
-    VNECT_ASSIGN_OR_RETURN(pose, back_end_->Process(observation));
-    result.times.back_end_us = watch.ElapsedMicros();
-    pose.frame = frame.index;
-    pose.timestamp_us = frame.timestamp_us;
-    if (!pose.keypoints_2d) pose.keypoints_2d = result.estimate.keypoints_2d;
-    if (!pose.box) pose.box = result.estimate.box;
-    tracking_ = pose.state != TrackingState::kUntracked;
-    if (tracking_ && result.estimate.from_detector) pose.state = TrackingState::kDetected;
-  }
-  result.skeleton = CurrentSkeleton();
-  result.camera = camera_;
-  return OkStatus();
+  if (processor == nullptr) return InvalidArgumentError("Pipeline needs a frame processor");
+  return std::unique_ptr<Pipeline>(new Pipeline(options, std::move(processor)));
 }
 
 Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& observer,
@@ -176,7 +130,6 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   BoundedQueue<ProcessedFrame> results(options_.result_queue_capacity);
   FirstError error;
   dropped_frames_.store(0);
-  camera_ = std::make_shared<const PinholeCamera>(back_end_->camera());
   const bool live = source.live();
   const auto run_start = std::chrono::steady_clock::now();
 
@@ -215,12 +168,13 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
       processed.result.times.decode_us = item->decode_us;
       const std::string where = "frame " + std::to_string(processed.result.frame.index);
       Status status = CatchExceptions("processing " + where,
-                                      [&] { return ProcessFrame(processed.result); });
+                                      [&] { return processor_->Process(processed.result); });
       if (!status.ok()) {
         error.Set(status.WithContext(where));
         frames.Close();
         break;
       }
+      processed.losses = processor_->losses();
       if (!results.Push(std::move(processed))) break;
     }
     results.Close();
@@ -244,10 +198,10 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
     result.times.sink_us = watch.ElapsedMicros();
     result.times.latency_us = MicrosSince(item->decode_start);
     ++summary->frames;
-    const bool tracked = result.pose.state != TrackingState::kUntracked;
+    const bool tracked = AnyoneTracked(result);
     if (tracked) ++summary->tracked_frames;
     summary->dropped_frames = dropped_frames_.load();
-    summary->losses = losses_;
+    summary->losses = item->losses;
     summary->decode.Add(result.times.decode_us);
     summary->regressor.Add(result.times.regressor_us);
     if (tracked) summary->back_end.Add(result.times.back_end_us);
@@ -271,7 +225,7 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   decoder.join();
   processor.join();
   summary->dropped_frames = dropped_frames_.load();
-  summary->losses = losses_;
+  summary->losses = processor_->losses();  // The processing thread has ended.
   // The outputs hold the frames written, after an error too.
   if (summary->frames > 0) {
     error.Set(CatchExceptions("finishing the outputs", [&] { return sink.Finish(); }));

@@ -6,13 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "vnect/core/pose.h"
 #include "vnect/core/status.h"
 #include "vnect/output/frame_result.h"
 #include "vnect/output/frame_sink.h"
+#include "vnect/pipeline/frame_processor.h"
 #include "vnect/pipeline/latency_stats.h"
-#include "vnect/pipeline/pose_back_end.h"
-#include "vnect/regressor/pose_regressor.h"
 #include "vnect/video/frame_source.h"
 
 namespace vnect {
@@ -30,9 +28,9 @@ struct PipelineOptions {
 
 struct PipelineSummary {
   int64_t frames = 0;          // Frames processed (given to the sink).
-  int64_t tracked_frames = 0;  // Of those, with a skeleton (state kDetected or kTracked).
+  int64_t tracked_frames = 0;  // Of those, with someone's skeleton (kDetected or kTracked).
   int64_t dropped_frames = 0;  // Live sources: decoded but skipped because the CNN was behind.
-  int64_t losses = 0;          // Times the person was lost after being tracked.
+  int64_t losses = 0;          // Times a person was lost after being tracked.
   int64_t wall_us = 0;         // From the first decode to the last sink call.
   LatencyStats decode, regressor, back_end, sink, latency;
 
@@ -41,15 +39,11 @@ struct PipelineSummary {
   std::string Report() const;
 };
 
-// Frame source → PoseRegressor → PoseBackEnd → sink, on three threads (decode; CNN + back end;
-// the caller's thread for the sink) so that decoding and output writing overlap the CNN. Results
-// reach the sink in frame order. Tracking states (paper §4.1; docs/architecture.md, "The data
-// model"): a frame where the regressor finds nobody becomes kUntracked (no skeleton is invented)
-// and resets the back end, so that when the person returns the fitter starts afresh from the new
-// observation; a fitted frame whose person the regressor (re)found by a full-image detection is
-// kDetected, any other fitted frame kTracked. Each result carries the back end's skeleton and
-// camera. This is the only place that knows about threads, queues and clocks; the stages are
-// thread-unaware.
+// Frame source → FrameProcessor (the regressor, each person's back end, the tracking states) →
+// sink, on three threads (decode; CNN + back ends; the caller's thread for the sink) so that
+// decoding and output writing overlap the CNN. Results reach the sink in frame order. It only
+// schedules: what happens to a frame is the processor's. This is the only place that knows about
+// threads, queues and clocks; the stages are thread-unaware.
 class Pipeline {
  public:
   // Called on the caller's thread after the sink wrote a frame, with the frame's complete times
@@ -57,8 +51,7 @@ class Pipeline {
   using Observer = std::function<void(const FrameResult&, const PipelineSummary& so_far)>;
 
   static StatusOr<std::unique_ptr<Pipeline>> Create(const PipelineOptions& options,
-                                                    std::unique_ptr<PoseRegressor> regressor,
-                                                    std::unique_ptr<PoseBackEnd> back_end);
+                                                    std::unique_ptr<FrameProcessor> processor);
 
   // Runs until the source ends, RequestStop() is called, the sink asks to quit, or something fails:
   // a stage's or the sink's error, or an exception thrown on any of the threads (returned as
@@ -71,27 +64,16 @@ class Pipeline {
   // Thread-safe (and async-signal-safe): the run finishes the frames in flight and returns OK.
   void RequestStop() { stop_requested_.store(true); }
 
-  const PoseRegressor& regressor() const { return *regressor_; }
+  const PoseRegressor& regressor() const { return processor_->regressor(); }
 
  private:
-  Pipeline(const PipelineOptions& options, std::unique_ptr<PoseRegressor> regressor,
-           std::unique_ptr<PoseBackEnd> back_end)
-      : options_(options), regressor_(std::move(regressor)), back_end_(std::move(back_end)) {}
-
-  // The CNN + back end for one frame, with the tracking-state logic.
-  Status ProcessFrame(FrameResult& result);
-  // The back end's skeleton as a shared object, new only when it changed.
-  std::shared_ptr<const Skeleton> CurrentSkeleton();
+  Pipeline(const PipelineOptions& options, std::unique_ptr<FrameProcessor> processor)
+      : options_(options), processor_(std::move(processor)) {}
 
   PipelineOptions options_;
-  std::unique_ptr<PoseRegressor> regressor_;
-  std::unique_ptr<PoseBackEnd> back_end_;
-  std::shared_ptr<const Skeleton> skeleton_;
-  std::shared_ptr<const PinholeCamera> camera_;
+  std::unique_ptr<FrameProcessor> processor_;
   std::atomic<bool> stop_requested_{false};
   std::atomic<int64_t> dropped_frames_{0};
-  bool tracking_ = false;  // The previous frame had a skeleton.
-  int64_t losses_ = 0;
 };
 
 }  // namespace vnect

@@ -23,12 +23,11 @@ cv::Mat FrameShowing(bool person) {
   return cv::Mat(8, 8, CV_8UC3, person ? cv::Scalar(200, 0, 0) : cv::Scalar(0, 0, 0));
 }
 
-// A regressor that finds a person exactly when FrameShowing(true) made the frame; like BlazePose,
-// it reports the first such frame after one without a person as found by its detector.
+// A regressor that finds a person exactly when FrameShowing(true) made the frame.
 class FakeRegressor : public PoseRegressor {
  public:
   explicit FakeRegressor(std::chrono::microseconds delay = {}) : delay_(delay) {}
-  StatusOr<PoseEstimate> Process(const cv::Mat& bgr, int64_t timestamp_us) override {
+  StatusOr<std::vector<PersonEstimate>> Process(const cv::Mat& bgr, int64_t timestamp_us) override {
     if (bgr.empty()) return InvalidArgumentError("empty image");
     if (fail_at_timestamp_us >= 0 && timestamp_us == fail_at_timestamp_us) {
       return InternalError("the network failed");
@@ -37,13 +36,12 @@ class FakeRegressor : public PoseRegressor {
       throw std::runtime_error("cv::Exception from deep inside");
     }
     if (delay_.count() > 0) std::this_thread::sleep_for(delay_);
-    PoseEstimate estimate;
-    estimate.detected = bgr.at<cv::Vec3b>(0, 0)[0] > 0;
-    estimate.from_detector = estimate.detected && searching_;
-    searching_ = !estimate.detected;
-    for (auto& kp : estimate.keypoints_2d) kp = {Eigen::Vector2d(4, 4), 0.9};
-    estimate.box = BoundingBox{1, 1, 7, 7};
-    return estimate;
+    std::vector<PersonEstimate> people;
+    if (bgr.at<cv::Vec3b>(0, 0)[0] == 0) return people;
+    PersonEstimate& person = people.emplace_back();
+    for (auto& kp : person.keypoints_2d) kp = {Eigen::Vector2d(4, 4), 0.9};
+    person.box = BoundingBox{1, 1, 7, 7};
+    return people;
   }
   void Reset() override {}
   std::string name() const override { return "fake"; }
@@ -53,22 +51,18 @@ class FakeRegressor : public PoseRegressor {
 
  private:
   std::chrono::microseconds delay_;
-  bool searching_ = true;
 };
 
-// Records what it was given; every pose it returns is kTracked (the pipeline decides kDetected).
-// Its skeleton changes once, at `recalibrate_at_frame`, as calibration does.
+// Records what it was given; every pose it returns is kTracked.
 class FakeBackEnd : public PoseBackEnd {
  public:
   struct Log {
     std::vector<int64_t> frames;
     int resets = 0;
   };
-  explicit FakeBackEnd(Log* log, int64_t recalibrate_at_frame = -1)
-      : log_(log), recalibrate_at_frame_(recalibrate_at_frame) {}
+  explicit FakeBackEnd(Log* log) : log_(log) {}
   StatusOr<SkeletonPose> Process(const Observation& observation) override {
     log_->frames.push_back(observation.frame);
-    if (observation.frame == recalibrate_at_frame_) skeleton_ = *Skeleton::Default(1900.0);
     SkeletonPose pose;
     pose.frame = observation.frame;
     pose.timestamp_us = observation.timestamp_us;
@@ -83,7 +77,6 @@ class FakeBackEnd : public PoseBackEnd {
 
  private:
   Log* log_;
-  int64_t recalibrate_at_frame_;
   Skeleton skeleton_ = *Skeleton::Default(1600.0);
   PinholeCamera camera_{10, 10, 4, 4, 8, 8};
 };
@@ -130,16 +123,26 @@ class FakeSource : public FrameSource {
   int64_t next_ = 0;
 };
 
+std::unique_ptr<FrameProcessor> MakeProcessor(std::unique_ptr<FakeRegressor> regressor,
+                                              FakeBackEnd::Log* log) {
+  auto processor = FrameProcessor::Create(
+      std::move(regressor), [log]() -> StatusOr<std::unique_ptr<PoseBackEnd>> {
+        return std::unique_ptr<PoseBackEnd>(std::make_unique<FakeBackEnd>(log));
+      });
+  CHECK(processor.ok()) << processor.status().ToString();
+  return std::move(processor).value();
+}
+
 std::unique_ptr<Pipeline> MakePipeline(std::unique_ptr<FakeRegressor> regressor,
-                                       FakeBackEnd::Log* log, PipelineOptions options = {},
-                                       int64_t recalibrate_at_frame = -1) {
-  auto pipeline = Pipeline::Create(options, std::move(regressor),
-                                   std::make_unique<FakeBackEnd>(log, recalibrate_at_frame));
+                                       FakeBackEnd::Log* log, PipelineOptions options = {}) {
+  auto pipeline = Pipeline::Create(options, MakeProcessor(std::move(regressor), log));
   CHECK(pipeline.ok()) << pipeline.status().ToString();
   return std::move(pipeline).value();
 }
 
-TEST(Pipeline, FileSourceGivesEveryFrameInOrderWithTrackingStates) {
+// What the processor made of each frame reaches the sink, in order, and the summary counts it
+// (the tracking states themselves are the processor's: frame_processor_test.cc).
+TEST(Pipeline, FileSourceGivesEveryFrameInOrderWithItsPeople) {
   // A person in view, gone for frames 10–14, back from 15 on.
   std::vector<bool> person(30, true);
   for (int i = 10; i < 15; ++i) person[i] = false;
@@ -160,25 +163,20 @@ TEST(Pipeline, FileSourceGivesEveryFrameInOrderWithTrackingStates) {
   ASSERT_EQ(seen.size(), 30u);
   for (int i = 0; i < 30; ++i) {
     EXPECT_EQ(seen[i].frame.index, i);
-    EXPECT_EQ(seen[i].pose.frame, i);
-    EXPECT_EQ(seen[i].pose.timestamp_us, i * 40000);
+    EXPECT_EQ(seen[i].frame.timestamp_us, i * 40000);
+    EXPECT_NE(seen[i].camera, nullptr);
+    EXPECT_NE(seen[i].new_person_skeleton, nullptr);
     if (!person[i]) {
-      EXPECT_EQ(seen[i].pose.state, TrackingState::kUntracked) << i;
-      EXPECT_FALSE(seen[i].pose.keypoints_2d.has_value()) << "no invented skeleton";
+      EXPECT_TRUE(seen[i].people.empty()) << i;
     } else {
-      EXPECT_NE(seen[i].pose.state, TrackingState::kUntracked) << i;
-      ASSERT_TRUE(seen[i].pose.keypoints_2d.has_value());
-      ASSERT_TRUE(seen[i].pose.box.has_value());
+      ASSERT_EQ(seen[i].people.size(), 1u) << i;
+      EXPECT_EQ(seen[i].people[0].pose.frame, i);
+      EXPECT_EQ(seen[i].people[0].pose.state, TrackingState::kTracked) << i;
     }
   }
-  // The back end saw only frames with a person; it was reset once, at the loss, so the first
-  // frame after the person returned re-initialised it.
+  // The back end saw only frames with a person and was reset at the loss.
   EXPECT_EQ(log.frames.size(), 25u);
   EXPECT_EQ(log.resets, 1);
-  // "detected" exactly where the regressor's detector found the person (the back end only ever
-  // says kTracked).
-  for (int i : {0, 15}) EXPECT_EQ(seen[i].pose.state, TrackingState::kDetected) << i;
-  for (int i : {1, 9, 16, 29}) EXPECT_EQ(seen[i].pose.state, TrackingState::kTracked) << i;
 
   EXPECT_EQ(summary.frames, 30);
   EXPECT_EQ(summary.tracked_frames, 25);
@@ -274,28 +272,6 @@ TEST(Pipeline, RequestStopEndsTheRunCleanly) {
   EXPECT_LT(summary.frames, 1000);
 }
 
-TEST(Pipeline, EachResultCarriesTheSkeletonItWasFittedWithAndTheCamera) {
-  FakeSource source(std::vector<bool>(12, true), /*live=*/false);
-  FakeBackEnd::Log log;
-  auto pipeline = MakePipeline(std::make_unique<FakeRegressor>(), &log, {},
-                               /*recalibrate_at_frame=*/5);
-  std::vector<std::shared_ptr<const Skeleton>> skeletons;
-  CallbackSink sink([&](const FrameResult& r) {
-    EXPECT_NE(r.camera, nullptr);
-    skeletons.push_back(r.skeleton);
-    return OkStatus();
-  });
-  PipelineSummary summary;
-  ASSERT_TRUE(pipeline->Run(source, sink, nullptr, &summary).ok());
-  ASSERT_EQ(skeletons.size(), 12u);
-  for (int i = 0; i < 12; ++i) {
-    ASSERT_NE(skeletons[i], nullptr);
-    EXPECT_NEAR(skeletons[i]->HeightMm(), i < 5 ? 1600.0 : 1900.0, 1e-6) << i;
-    // One object per skeleton: a new one exactly when it changed.
-    if (i > 0) EXPECT_EQ(skeletons[i] == skeletons[i - 1], i != 5) << i;
-  }
-}
-
 TEST(Pipeline, ObserverSeesTheSinksTimeAndTheLatency) {
   FakeSource source(std::vector<bool>(5, true), /*live=*/false);
   FakeBackEnd::Log log;
@@ -374,9 +350,8 @@ TEST(PipelineOptions, RejectsEmptyQueues) {
   options.frame_queue_capacity = 0;
   EXPECT_FALSE(options.Validate().ok());
   FakeBackEnd::Log log;
-  EXPECT_FALSE(
-      Pipeline::Create(options, std::make_unique<FakeRegressor>(), std::make_unique<FakeBackEnd>(&log))
-          .ok());
+  EXPECT_FALSE(Pipeline::Create(options, MakeProcessor(std::make_unique<FakeRegressor>(), &log)).ok());
+  EXPECT_FALSE(Pipeline::Create(PipelineOptions(), nullptr).ok());
 }
 
 }  // namespace

@@ -75,12 +75,17 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   if (spec.kind == RegressorSpec::Kind::kBlazePose) {
     VNECT_ASSIGN_OR_RETURN(tracker_options.skeleton, BlazePoseSkeleton(options.person_height_mm));
   }
-  VNECT_ASSIGN_OR_RETURN(std::unique_ptr<SkeletonTracker> tracker,
-                         SkeletonTracker::Create(tracker_options));
-  VNECT_ASSIGN_OR_RETURN(
-      job->pipeline_,
-      Pipeline::Create(options.pipeline, std::move(regressor),
-                       std::make_unique<SkeletonTrackerBackEnd>(std::move(tracker), *camera)));
+  // Each person who appears gets a tracker of their own, made with these options.
+  BackEndFactory make_back_end = [tracker_options, camera = *camera]()
+      -> StatusOr<std::unique_ptr<PoseBackEnd>> {
+    VNECT_ASSIGN_OR_RETURN(std::unique_ptr<SkeletonTracker> tracker,
+                           SkeletonTracker::Create(tracker_options));
+    return std::unique_ptr<PoseBackEnd>(
+        std::make_unique<SkeletonTrackerBackEnd>(std::move(tracker), camera));
+  };
+  VNECT_ASSIGN_OR_RETURN(std::unique_ptr<FrameProcessor> processor,
+                         FrameProcessor::Create(std::move(regressor), std::move(make_back_end)));
+  VNECT_ASSIGN_OR_RETURN(job->pipeline_, Pipeline::Create(options.pipeline, std::move(processor)));
   return job;
 }
 

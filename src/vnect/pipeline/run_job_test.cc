@@ -18,6 +18,7 @@
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/output/single_person.h"
 #include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/video/frame_source.h"
 
@@ -185,32 +186,36 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   PipelineSummary summary;
   Status status = (*job)->Run(
       [&](const FrameResult& r, const PipelineSummary&) {
-        if (r.pose.state == TrackingState::kUntracked || !r.estimate.detected) {
+        if (r.people.empty() || r.people[0].pose.state == TrackingState::kUntracked) {
           ++untracked;
           return;
         }
+        ASSERT_EQ(r.people.size(), 1u);
+        const PersonEstimate& estimate = r.people[0].estimate;
+        const SkeletonPose& pose = r.people[0].pose;
+        EXPECT_EQ(estimate.landmarks.size(), 33u) << "BlazePose's whole landmark set";
         // The raw per-frame estimate: the network's P^L placed at the root that best
         // re-projects it onto its own 2D keypoints.
         std::array<Eigen::Vector2d, kNumJoints> px;
         std::array<double, kNumJoints> weights;
         for (int j = 0; j < kNumJoints; ++j) {
-          px[j] = r.estimate.keypoints_2d[j].px;
-          weights[j] = r.estimate.keypoints_2d[j].confidence;
+          px[j] = estimate.keypoints_2d[j].px;
+          weights[j] = estimate.keypoints_2d[j].confidence;
         }
-        auto root = fitting::SolveRootPosition(*camera, r.estimate.joints_3d_mm, px, weights);
+        auto root = fitting::SolveRootPosition(*camera, estimate.joints_3d_mm, px, weights);
         ASSERT_TRUE(root.ok()) << root.status().ToString();
         Joints3D global;
-        for (int j = 0; j < kNumJoints; ++j) global[j] = r.estimate.joints_3d_mm[j] + *root;
-        raw_local.push_back(r.estimate.joints_3d_mm);
+        for (int j = 0; j < kNumJoints; ++j) global[j] = estimate.joints_3d_mm[j] + *root;
+        raw_local.push_back(estimate.joints_3d_mm);
         raw_global.push_back(global);
-        fitted_local.push_back(r.pose.joints_3d_mm);
-        fitted_global.push_back(r.pose.joints_3d_global_mm);
+        fitted_local.push_back(pose.joints_3d_mm);
+        fitted_global.push_back(pose.joints_3d_global_mm);
         Observation& observation = observations.emplace_back();
         observation.frame = r.frame.index;
         observation.timestamp_us = r.frame.timestamp_us;
         observation.image_size = Eigen::Vector2i(r.frame.bgr.cols, r.frame.bgr.rows);
-        observation.keypoints_2d = r.estimate.keypoints_2d;
-        observation.joints_3d_mm = r.estimate.joints_3d_mm;
+        observation.keypoints_2d = estimate.keypoints_2d;
+        observation.joints_3d_mm = estimate.joints_3d_mm;
       },
       &summary);
   ASSERT_TRUE(status.ok()) << status.ToString();
@@ -296,13 +301,18 @@ TEST(RunJob, PersonWhoLeavesIsUntrackedAndRecoveredOnReturn) {
   std::vector<TrackingState> states;
   PipelineSummary summary;
   ASSERT_TRUE((*job)->Run([&](const FrameResult& r, const PipelineSummary&) {
-                  states.push_back(r.pose.state);
+                  states.push_back(SinglePersonPose(r).state);
                 }, &summary).ok());
   ASSERT_EQ(states.size(), 75u);
   for (int i = 0; i < 30; ++i) EXPECT_NE(states[i], TrackingState::kUntracked) << i;
   for (int i = 30; i < 45; ++i) EXPECT_EQ(states[i], TrackingState::kUntracked) << i;
   // The detector finds her again on the first frame she is back.
   for (int i = 45; i < 75; ++i) EXPECT_NE(states[i], TrackingState::kUntracked) << i;
+  // "detected" where BlazePose's full-image detector (re)found her: the first frame, and the
+  // first frame back; every other frame with her is followed from the last one's landmarks.
+  EXPECT_EQ(states[0], TrackingState::kDetected);
+  EXPECT_EQ(states[45], TrackingState::kDetected);
+  EXPECT_EQ(std::count(states.begin(), states.end(), TrackingState::kDetected), 2);
   EXPECT_EQ(summary.losses, 1);
   EXPECT_EQ(summary.tracked_frames, 60);
   fs::remove_all(dir);

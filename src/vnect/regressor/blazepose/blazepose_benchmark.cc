@@ -43,11 +43,11 @@ void BM_RegressorTracking(benchmark::State& state) {
   auto regressor = MakeRegressor(state.range(0), state.range(1), /*tracking=*/true);
   int64_t t_us = 0;
   auto first = regressor->Process(VideoFrame(), t_us);  // Detector runs once, here.
-  CHECK(first.ok() && first->detected);
+  CHECK(first.ok() && first->size() == 1);
   for (auto _ : state) {
     t_us += 40'000;
     auto estimate = regressor->Process(VideoFrame(), t_us);
-    CHECK(estimate.ok() && estimate->detected && !estimate->from_detector);
+    CHECK(estimate.ok() && estimate->size() == 1 && !estimate->front().from_detector);
     benchmark::DoNotOptimize(estimate);
   }
 }
@@ -56,7 +56,7 @@ void BM_RegressorWithDetector(benchmark::State& state) {
   auto regressor = MakeRegressor(state.range(0), state.range(1), /*tracking=*/false);
   for (auto _ : state) {
     auto estimate = regressor->Process(VideoFrame(), 0);
-    CHECK(estimate.ok() && estimate->detected && estimate->from_detector);
+    CHECK(estimate.ok() && estimate->size() == 1 && estimate->front().from_detector);
     benchmark::DoNotOptimize(estimate);
   }
 }

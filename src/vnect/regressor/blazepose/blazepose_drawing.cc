@@ -47,7 +47,7 @@ cv::Point ToDrawing(double x, double y) {
 }  // namespace
 
 cv::Mat DrawBlazePose(const cv::Mat& bgr, const BlazePoseResult& result,
-                      const PoseEstimate& estimate) {
+                      const Keypoints2D& joints) {
   cv::Mat out = bgr.clone();
   const int scale = std::max(1, std::min(out.cols, out.rows) / 300);  // Line width.
   if (!result.detected) {
@@ -79,7 +79,7 @@ cv::Mat DrawBlazePose(const cv::Mat& bgr, const BlazePoseResult& result,
                ColorOf(SideOf(static_cast<int>(i))), visible ? cv::FILLED : scale, cv::LINE_AA,
                kShift);
   }
-  for (const Keypoint2D& joint : estimate.keypoints_2d) {
+  for (const Keypoint2D& joint : joints) {
     cv::circle(out, ToDrawing(joint.px.x(), joint.px.y()), (scale + 1) << kShift,
                {255, 255, 255}, cv::FILLED, cv::LINE_AA, kShift);
   }

@@ -93,6 +93,19 @@ BoundingBox RoiBounds(const NormalizedRect& roi, int width, int height) {
   return {r.center_x - half_w, r.center_y - half_h, r.center_x + half_w, r.center_y + half_h};
 }
 
+// The 33 landmarks as the regressor interface carries them: image pixels, world metres → mm.
+std::vector<NetworkLandmark> NetworkLandmarks(const std::vector<Landmark>& image_px,
+                                              const std::vector<Landmark>& world_m) {
+  std::vector<NetworkLandmark> landmarks(image_px.size());
+  for (size_t i = 0; i < image_px.size(); ++i) {
+    landmarks[i].px = Eigen::Vector2d(image_px[i].x, image_px[i].y);
+    landmarks[i].position_mm = 1000.0 * Eigen::Vector3d(world_m[i].x, world_m[i].y, world_m[i].z);
+    landmarks[i].visibility = image_px[i].visibility;
+    landmarks[i].presence = image_px[i].presence;
+  }
+  return landmarks;
+}
+
 }  // namespace
 
 const char* LandmarkModelName(LandmarkModel model) {
@@ -280,17 +293,18 @@ StatusOr<BlazePoseResult> BlazePoseRegressor::ProcessFrame(const cv::Mat& bgr_im
   return result;
 }
 
-StatusOr<PoseEstimate> BlazePoseRegressor::Process(const cv::Mat& bgr_image,
-                                                   int64_t timestamp_us) {
+StatusOr<std::vector<PersonEstimate>> BlazePoseRegressor::Process(const cv::Mat& bgr_image,
+                                                                  int64_t timestamp_us) {
   VNECT_ASSIGN_OR_RETURN(BlazePoseResult result, ProcessFrame(bgr_image, timestamp_us));
-  PoseEstimate estimate;
-  estimate.from_detector = result.from_detector;
-  if (!result.detected) return estimate;
-  estimate.detected = true;
-  estimate.box = RoiBounds(result.roi, bgr_image.cols, bgr_image.rows);
-  LandmarksToJoints(result.landmarks, result.world_landmarks, &estimate.keypoints_2d,
-                    &estimate.joints_3d_mm);
-  return estimate;
+  std::vector<PersonEstimate> people;
+  if (!result.detected) return people;
+  PersonEstimate& person = people.emplace_back();
+  person.from_detector = result.from_detector;
+  person.box = RoiBounds(result.roi, bgr_image.cols, bgr_image.rows);
+  person.landmarks = NetworkLandmarks(result.landmarks, result.world_landmarks);
+  LandmarksToJoints(result.landmarks, result.world_landmarks, &person.keypoints_2d,
+                    &person.joints_3d_mm);
+  return people;
 }
 
 void BlazePoseRegressor::Reset() {

@@ -68,8 +68,10 @@ class BlazePoseRegressor : public PoseRegressor {
   // The full result, landmarks included.
   StatusOr<BlazePoseResult> ProcessFrame(const cv::Mat& bgr_image, int64_t timestamp_us);
 
-  // PoseRegressor: the 21 joints of ProcessFrame's landmarks (joint_mapping.h).
-  StatusOr<PoseEstimate> Process(const cv::Mat& bgr_image, int64_t timestamp_us) override;
+  // PoseRegressor: the one person ProcessFrame found (none or one; track id 0), with the 33
+  // landmarks and the 21 joints mapped from them (joint_mapping.h).
+  StatusOr<std::vector<PersonEstimate>> Process(const cv::Mat& bgr_image,
+                                                int64_t timestamp_us) override;
   void Reset() override;
   std::string name() const override;
 

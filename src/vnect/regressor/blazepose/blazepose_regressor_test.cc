@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "vnect/regressor/blazepose/joint_mapping.h"
 #include "vnect/regressor/blazepose/mediapipe_reference.h"
 
 namespace vnect::blazepose {
@@ -108,8 +109,44 @@ TEST(BlazePoseRegressor, RejectsEmptyAndNonBgrImages) {
   // A blank image is valid input with nobody in it.
   auto blank = regressor->Process(cv::Mat(240, 320, CV_8UC3, cv::Scalar(255, 255, 255)), 0);
   ASSERT_TRUE(blank.ok()) << blank.status().ToString();
-  EXPECT_FALSE(blank->detected);
-  EXPECT_TRUE(blank->from_detector);
+  EXPECT_TRUE(blank->empty());
+}
+
+// Process() carries the person's whole landmark set, heels and fingers included, beside the 21
+// joints mapped from it: the same numbers ProcessFrame gives, in the interface's units.
+TEST(BlazePoseRegressor, ProcessCarriesThe33LandmarksAndTheMappedJoints) {
+  cv::VideoCapture video(std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4");
+  cv::Mat frame;
+  ASSERT_TRUE(video.read(frame));
+  auto regressor = MakeRegressor(LandmarkModel::kLite, /*tracking=*/false);
+  ASSERT_NE(regressor, nullptr);
+  auto full = regressor->ProcessFrame(frame, 0);
+  ASSERT_TRUE(full.ok()) << full.status().ToString();
+  ASSERT_TRUE(full->detected);
+  auto people = regressor->Process(frame, 0);
+  ASSERT_TRUE(people.ok()) << people.status().ToString();
+  ASSERT_EQ(people->size(), 1u);
+  const PersonEstimate& person = people->front();
+  EXPECT_EQ(person.track_id, 0);
+  EXPECT_TRUE(person.from_detector);
+  ASSERT_EQ(person.landmarks.size(), static_cast<size_t>(kNumBodyLandmarks));
+  for (int i = 0; i < kNumBodyLandmarks; ++i) {
+    EXPECT_DOUBLE_EQ(person.landmarks[i].px.x(), full->landmarks[i].x) << i;
+    EXPECT_DOUBLE_EQ(person.landmarks[i].px.y(), full->landmarks[i].y) << i;
+    EXPECT_NEAR(person.landmarks[i].position_mm.z(), 1000.0 * full->world_landmarks[i].z, 1e-3) << i;
+    EXPECT_DOUBLE_EQ(person.landmarks[i].visibility, full->landmarks[i].visibility) << i;
+    EXPECT_DOUBLE_EQ(person.landmarks[i].presence, full->landmarks[i].presence) << i;
+  }
+  // The person stands in full view: the heels (29, 30), which no joint keeps, are seen.
+  EXPECT_GT(person.landmarks[29].visibility, 0.5);
+  EXPECT_GT(person.landmarks[30].visibility, 0.5);
+  Keypoints2D keypoints;
+  Joints3D joints;
+  LandmarksToJoints(full->landmarks, full->world_landmarks, &keypoints, &joints);
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_EQ(person.keypoints_2d[j].px, keypoints[j].px) << j;
+    EXPECT_EQ(person.joints_3d_mm[j], joints[j]) << j;
+  }
 }
 
 class BlazePoseReference : public ::testing::TestWithParam<int> {};

@@ -166,7 +166,8 @@ StatusOr<RegionEstimate> LocationMapRegressor::Estimate(const cv::Mat& bgr_image
   return estimate;
 }
 
-StatusOr<PoseEstimate> LocationMapRegressor::Process(const cv::Mat& bgr_image, int64_t) {
+StatusOr<std::vector<PersonEstimate>> LocationMapRegressor::Process(const cv::Mat& bgr_image,
+                                                                    int64_t) {
   if (bgr_image.empty() || bgr_image.type() != CV_8UC3) {
     return InvalidArgumentError("location-map regressor: expected a non-empty 8-bit BGR image");
   }
@@ -193,13 +194,23 @@ StatusOr<PoseEstimate> LocationMapRegressor::Process(const cv::Mat& bgr_image, i
   VNECT_ASSIGN_OR_RETURN(
       RegionEstimate estimate,
       Estimate(bgr_image, region, searching ? options_.search_scales : options_.scales, base));
-  PoseEstimate result;
-  result.keypoints_2d = estimate.keypoints_2d;
-  result.joints_3d_mm = estimate.joints_3d_mm;
-  result.box = region;
-  result.from_detector = searching;
-  result.detected = tracker_.Update(estimate.keypoints_2d);
-  return result;
+  std::vector<PersonEstimate> people;
+  if (!tracker_.Update(estimate.keypoints_2d)) return people;
+  PersonEstimate& person = people.emplace_back();
+  person.keypoints_2d = estimate.keypoints_2d;
+  person.joints_3d_mm = estimate.joints_3d_mm;
+  person.box = region;
+  person.from_detector = searching;
+  // The network's own landmarks are the 21 joints; its heatmap confidence stands for both of
+  // BlazePose's visibility and presence.
+  person.landmarks.resize(kNumJoints);
+  for (int j = 0; j < kNumJoints; ++j) {
+    NetworkLandmark& landmark = person.landmarks[j];
+    landmark.px = estimate.keypoints_2d[j].px;
+    landmark.position_mm = estimate.joints_3d_mm[j];
+    landmark.visibility = landmark.presence = estimate.keypoints_2d[j].confidence;
+  }
+  return people;
 }
 
 StatusOr<std::unique_ptr<PoseRegressor>> CreateLocationMapRegressor(

@@ -45,7 +45,9 @@ class LocationMapRegressor : public PoseRegressor {
       const ModelDescription& description, std::unique_ptr<LocationMapNetwork> network,
       const LocationMapRegressorOptions& options);
 
-  StatusOr<PoseEstimate> Process(const cv::Mat& bgr_image, int64_t timestamp_us) override;
+  // None or one person (track id 0): the paper's network is single-person.
+  StatusOr<std::vector<PersonEstimate>> Process(const cv::Mat& bgr_image,
+                                                int64_t timestamp_us) override;
   void Reset() override { tracker_.Reset(); }
   std::string name() const override;
 

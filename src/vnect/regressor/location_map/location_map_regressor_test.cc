@@ -60,15 +60,21 @@ Eigen::Vector2d FramePx(const Eigen::Vector2d& input_px, cv::Size frame) {
 TEST(LocationMapRegressor, ReadsThePlantedJointsExactlyInEveryFormat) {
   const std::array<PlantedJoint, kNumJoints> planted = LoadPlanted();
   for (const cv::Size frame : {cv::Size(368, 368), cv::Size(736, 736), cv::Size(552, 552)}) {
-    std::array<PoseEstimate, 2> estimates;
+    std::array<PersonEstimate, 2> estimates;
     int f = 0;
     for (const char* description : {"planted_caffe.json", "planted_onnx.json"}) {
       auto regressor = Create(description, SingleScale());
       const cv::Mat image(frame, CV_8UC3, cv::Scalar::all(90));
-      StatusOr<PoseEstimate> e = regressor->Process(image, 0);
-      ASSERT_TRUE(e.ok()) << e.status().ToString();
-      EXPECT_TRUE(e->detected);
+      StatusOr<std::vector<PersonEstimate>> people = regressor->Process(image, 0);
+      ASSERT_TRUE(people.ok()) << people.status().ToString();
+      ASSERT_EQ(people->size(), 1u);
+      const PersonEstimate* e = &people->front();
       EXPECT_TRUE(e->from_detector);
+      ASSERT_EQ(e->landmarks.size(), static_cast<size_t>(kNumJoints));
+      for (int j = 0; j < kNumJoints; ++j) {
+        EXPECT_EQ(e->landmarks[j].px, e->keypoints_2d[j].px);
+        EXPECT_EQ(e->landmarks[j].visibility, e->keypoints_2d[j].confidence);
+      }
       const double px_per_input_px = std::max(frame.width, frame.height) / 368.0;
       for (int j = 0; j < kNumJoints; ++j) {
         const Eigen::Vector2d expected = FramePx(planted[j].input_px, frame);
@@ -110,7 +116,7 @@ cv::Mat StandingFrame() {
   return testing::RenderBlobs({640, 480}, StandingLayout(), sigma, testing::LoadColourCodes());
 }
 
-double WorstError(const PoseEstimate& e) {
+double WorstError(const PersonEstimate& e) {
   const auto truth = StandingLayout();
   double worst = 0;
   for (int j = 0; j < kNumJoints; ++j) worst = std::max(worst, (e.keypoints_2d[j].px - truth[j]).norm());
@@ -128,17 +134,17 @@ TEST(LocationMapRegressor, MultiScaleAveragingStaysInTheCropsCoordinates) {
   small.scales = {0.7};
   auto run = [&](const LocationMapRegressorOptions& options) {
     auto regressor = Create("colour_onnx.json", options);
-    PoseEstimate last;
+    std::vector<PersonEstimate> last;
     for (int i = 0; i < 4; ++i) {  // One search frame, then tracked crops.
-      StatusOr<PoseEstimate> e = regressor->Process(frame, i * 33333);
+      StatusOr<std::vector<PersonEstimate>> e = regressor->Process(frame, i * 33333);
       CHECK(e.ok()) << e.status().ToString();
       last = *e;
     }
-    EXPECT_TRUE(last.detected);
-    EXPECT_FALSE(last.from_detector);
-    return last;
+    CHECK_EQ(last.size(), 1u);
+    EXPECT_FALSE(last.front().from_detector);
+    return last.front();
   };
-  const PoseEstimate m = run(multi), s = run(single), p = run(small);
+  const PersonEstimate m = run(multi), s = run(single), p = run(small);
   const double err_multi = WorstError(m), err_single = WorstError(s), err_small = WorstError(p);
   LOG(INFO) << "worst 2D error, px: scales {1, 0.7} " << err_multi << ", {1} " << err_single
             << ", {0.7} " << err_small;
@@ -152,12 +158,16 @@ TEST(LocationMapRegressor, MultiScaleAveragingStaysInTheCropsCoordinates) {
 TEST(LocationMapRegressor, EmptyFrameIsNotDetectedAndKeepsSearching) {
   auto regressor = Create("colour_onnx.json", SingleScale());
   const cv::Mat black(480, 640, CV_8UC3, cv::Scalar::all(0));
-  StatusOr<PoseEstimate> e = regressor->Process(black, 0);
+  for (int64_t t : {0, 1}) {
+    StatusOr<std::vector<PersonEstimate>> e = regressor->Process(black, t);
+    ASSERT_TRUE(e.ok());
+    EXPECT_TRUE(e->empty()) << t;
+  }
+  // Still searching: the person who then appears is found by the full-image search.
+  StatusOr<std::vector<PersonEstimate>> e = regressor->Process(StandingFrame(), 2);
   ASSERT_TRUE(e.ok());
-  EXPECT_FALSE(e->detected);
-  EXPECT_TRUE(e->from_detector);
-  e = regressor->Process(black, 1);
-  EXPECT_TRUE(e->from_detector);
+  ASSERT_EQ(e->size(), 1u);
+  EXPECT_TRUE(e->front().from_detector);
 }
 
 TEST(LocationMapRegressor, RejectsImagesThatAreNotBgr) {

@@ -114,9 +114,10 @@ TEST(MovingTarget, TrackerFollowsAWalkingMocapPersonAndTheReadoutMatchesTheClip)
     pelvis_x_min = std::min(pelvis_x_min, truth_px[kPelvis].x());
     pelvis_x_max = std::max(pelvis_x_max, truth_px[kPelvis].x());
     const cv::Mat image = testing::RenderBlobs(frame_size, truth_px, sigma_px, codes);
-    StatusOr<PoseEstimate> e = (*regressor)->Process(image, int64_t(t) * 8333);
-    ASSERT_TRUE(e.ok()) << e.status().ToString();
-    if (!e->detected) continue;
+    StatusOr<std::vector<PersonEstimate>> people = (*regressor)->Process(image, int64_t(t) * 8333);
+    ASSERT_TRUE(people.ok()) << people.status().ToString();
+    if (people->empty()) continue;
+    const PersonEstimate* e = &people->front();
     ++detected;
     if (!e->from_detector) ++tracked;
     for (int j = 0; j < kNumJoints; ++j) {

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+
+#include "vnect/core/status.h"
+#include "vnect/output/frame_result.h"
+#include "vnect/pipeline/pose_back_end.h"
+#include "vnect/regressor/pose_regressor.h"
+
+namespace vnect {
+
+// The CNN and every person's back end on one frame, with the tracking states (paper §4.1;
+// docs/architecture.md, "People and tracks"). It owns the regressor and one back end per track id
+// the regressor gives, made when the id first appears. Per person: a frame where their back end
+// fits them is kDetected when the regressor (re)found them by a full-image detection, else
+// kTracked; a tracked person absent from a frame is lost: their back end is reset (its filters and
+// warm start would otherwise pull the pose after their return towards the one before; the
+// skeleton, calibrated or not, is kept) and a loss is counted. Thread-free and
+// thread-compatible: the pipeline calls it from one thread.
+class FrameProcessor {
+ public:
+  // Makes one back end at once, so that a bad back-end option fails before the first frame; it
+  // also gives the camera and the skeleton a new person starts with.
+  static StatusOr<std::unique_ptr<FrameProcessor>> Create(std::unique_ptr<PoseRegressor> regressor,
+                                                          BackEndFactory make_back_end);
+
+  // Fills `result` from `result.frame`: the people in view with their poses and skeletons, the
+  // new person's skeleton, the camera, and the regressor's and back ends' times. A regressor that
+  // gives one track id twice in a frame is an internal error.
+  Status Process(FrameResult& result);
+
+  // Forgets everyone: the regressor searches the whole image again and every track and its back
+  // end are dropped, so whoever is found next starts afresh with the default skeleton.
+  void Reset();
+
+  // Times a person with a skeleton was lost, since Create.
+  int64_t losses() const { return losses_; }
+  const PoseRegressor& regressor() const { return *regressor_; }
+
+ private:
+  struct Track {
+    std::unique_ptr<PoseBackEnd> back_end;
+    std::shared_ptr<const Skeleton> skeleton;  // The back end's, as last handed out.
+    bool tracking = false;                     // Their last frame had a skeleton.
+  };
+
+  FrameProcessor(std::unique_ptr<PoseRegressor> regressor, BackEndFactory make_back_end,
+                 std::unique_ptr<PoseBackEnd> first_back_end);
+
+  // The track of `id`, made (with a new back end) if it is new.
+  StatusOr<Track*> TrackFor(int id);
+  // Runs the person's back end on their estimate; adds its time to `back_end_us`.
+  Status Fit(const Frame& frame, Track& track, PersonResult& person, int64_t& back_end_us);
+  // Loses every tracking track that is not among `people`.
+  void LoseAbsent(const std::vector<PersonResult>& people);
+
+  std::unique_ptr<PoseRegressor> regressor_;
+  BackEndFactory make_back_end_;
+  std::unique_ptr<PoseBackEnd> unused_back_end_;  // Made by Create; the first new track takes it.
+  std::shared_ptr<const Skeleton> new_person_skeleton_;
+  std::shared_ptr<const PinholeCamera> camera_;
+  std::map<int, Track> tracks_;
+  int64_t losses_ = 0;
+};
+
+}  // namespace vnect
