@@ -25,6 +25,20 @@ include(VnectTargets)
 if(VNECT_BUILD_TESTS)
   enable_testing()
 endif()
+if(VNECT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VNECT_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang (docs/fuzzing.md)")
+  endif()
+  # A fuzz build instruments every library, not just the fuzz targets: libFuzzer's coverage
+  # guides the inputs through whatever a reader calls, and ASan/UBSan stop at the first fault
+  # wherever it is. UBSan does not recover, so undefined behaviour is a crash the fuzzer keeps.
+  add_compile_options(-g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  enable_testing()
+  add_custom_target(fuzzers)
+endif()
 
 # One CMake target per folder; the order is the layering (a folder may only use those before it).
 foreach(module core geometry skeleton filter grounding infer tracking regressor fitting io stream eval

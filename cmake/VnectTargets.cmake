@@ -36,3 +36,21 @@ function(vnect_benchmark name)
   target_compile_definitions(${name} PRIVATE
     VNECT_DATA_DIR="${VNECT_DATA_DIR}" VNECT_MODEL_DIR="${VNECT_MODEL_DIR}")
 endfunction()
+
+# vnect_fuzzer(NAME SOURCES a_fuzzer.cc DEPS ... [SEEDS dir])
+# A libFuzzer target, built only with -DVNECT_BUILD_FUZZERS=ON (clang; docs/fuzzing.md) and part of
+# the `fuzzers` target. With SEEDS, ctest runs it once over its seed corpus (in the repository), so
+# a seed that crashes is caught without a fuzzing campaign.
+function(vnect_fuzzer name)
+  if(NOT VNECT_BUILD_FUZZERS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "SEEDS" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzzers ${name})
+  if(ARG_SEEDS)
+    add_test(NAME ${name}_seeds COMMAND ${name} -runs=0 ${ARG_SEEDS})
+  endif()
+endfunction()

@@ -7,3 +7,8 @@ vnect_test(geometry_test
   SOURCES camera_test.cc rotation_test.cc floor_frame_test.cc frame_transform_test.cc
           output_frames_test.cc
   DEPS vnect_geometry opencv_core)
+
+vnect_fuzzer(camera_yaml_fuzzer
+  SOURCES camera_yaml_fuzzer.cc
+  DEPS vnect_geometry
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds/camera_yaml)

@@ -1,6 +1,8 @@
 #include "vnect/geometry/camera.h"
 
 #include <cmath>
+#include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <numbers>
 
@@ -47,34 +49,40 @@ Status ReadPositiveInt(const cv::FileNode& node, const std::string& path, const 
   return OkStatus();
 }
 
-}  // namespace
-
-StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    return NotFoundError("camera file '" + path + "' does not exist or is not a file");
+// The rows and cols that an `!!opencv-matrix` node declares, read before cv::FileStorage makes
+// the matrix: OpenCV allocates rows x cols elements first and compares them with the data after,
+// so a few bytes of header could otherwise ask for gigabytes (found by camera_yaml_fuzzer).
+Status ReadMatrixSize(const cv::FileNode& node, const std::string& path, const std::string& field,
+                      int* rows, int* cols) {
+  const Status not_a_matrix = InvalidArgumentError(
+      path + ": field '" + field + "' is not an OpenCV matrix (rows, cols, dt, data)");
+  if (!node.isMap()) return not_a_matrix;
+  const cv::FileNode r = node["rows"], c = node["cols"];
+  if (!r.isInt() || !c.isInt() || static_cast<int>(r) < 1 || static_cast<int>(c) < 1) {
+    return not_a_matrix;
   }
-  cv::FileStorage fs;
-  // cv::FileStorage throws cv::Exception on malformed files; this is the one place we translate an
-  // exception from a third-party API into a Status.
-  try {
-    if (!fs.open(path, cv::FileStorage::READ)) {
-      return DataLossError("camera file '" + path + "' could not be parsed by cv::FileStorage");
-    }
-  } catch (const cv::Exception& e) {
-    return DataLossError("camera file '" + path + "' is malformed: " + e.what());
-  }
+  *rows = static_cast<int>(r);
+  *cols = static_cast<int>(c);
+  return OkStatus();
+}
 
+StatusOr<PinholeCamera> ReadCalibration(const cv::FileStorage& fs, const std::string& path) {
   cv::Mat k;
   cv::FileNode k_node = fs["camera_matrix"];
   if (k_node.empty()) return InvalidArgumentError(path + ": field 'camera_matrix' is missing");
+  int k_rows = 0, k_cols = 0;
+  VNECT_RETURN_IF_ERROR(ReadMatrixSize(k_node, path, "camera_matrix", &k_rows, &k_cols));
+  if (k_rows != 3 || k_cols != 3) {
+    return InvalidArgumentError(path + ": field 'camera_matrix' must be 3x3, got " +
+                                std::to_string(k_rows) + "x" + std::to_string(k_cols));
+  }
   try {
     k_node >> k;
   } catch (const cv::Exception& e) {
     return InvalidArgumentError(path + ": field 'camera_matrix' is not an OpenCV matrix");
   }
-  if (k.rows != 3 || k.cols != 3) {
-    return InvalidArgumentError(path + ": field 'camera_matrix' must be 3x3, got " +
-                                std::to_string(k.rows) + "x" + std::to_string(k.cols));
+  if (k.channels() != 1) {
+    return InvalidArgumentError(path + ": field 'camera_matrix' must have one channel (dt: d)");
   }
   k.convertTo(k, CV_64F);
   const double fx = k.at<double>(0, 0), fy = k.at<double>(1, 1);
@@ -110,11 +118,21 @@ StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
   for (const char* field : {"distortion_coefficients", "dist_coeffs"}) {
     cv::FileNode d_node = fs[field];
     if (d_node.empty()) continue;
+    int d_rows = 0, d_cols = 0;
+    VNECT_RETURN_IF_ERROR(ReadMatrixSize(d_node, path, field, &d_rows, &d_cols));
+    if (int64_t{d_rows} * d_cols > 8) {
+      return InvalidArgumentError(path + ": field '" + field + "': distortion needs 4, 5 or 8 "
+                                  "coefficients, got " + std::to_string(d_rows) + "x" +
+                                  std::to_string(d_cols));
+    }
     cv::Mat d;
     try {
       d_node >> d;
     } catch (const cv::Exception& e) {
       return InvalidArgumentError(path + ": field '" + field + "' is not an OpenCV matrix");
+    }
+    if (d.channels() != 1) {
+      return InvalidArgumentError(path + ": field '" + field + "' must have one channel (dt: d)");
     }
     d.convertTo(d, CV_64F);
     std::vector<double> coefficients(d.begin<double>(), d.end<double>());
@@ -123,6 +141,27 @@ StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
     break;
   }
   return camera;
+}
+
+}  // namespace
+
+StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    return NotFoundError("camera file '" + path + "' does not exist or is not a file");
+  }
+  // cv::FileStorage throws cv::Exception on malformed files, and its nodes on access of the wrong
+  // kind (a key looked up in a list); its YAML parser also lets std::length_error out of some
+  // (found by camera_yaml_fuzzer). This is the one place we translate exceptions from a
+  // third-party API into a Status.
+  try {
+    cv::FileStorage fs;
+    if (!fs.open(path, cv::FileStorage::READ)) {
+      return DataLossError("camera file '" + path + "' could not be parsed by cv::FileStorage");
+    }
+    return ReadCalibration(fs, path);
+  } catch (const std::exception& e) {  // cv::Exception is one.
+    return DataLossError("camera file '" + path + "' is malformed: " + e.what());
+  }
 }
 
 double PinholeCamera::VerticalFovDeg() const {

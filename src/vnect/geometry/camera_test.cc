@@ -124,5 +124,53 @@ TEST(PinholeCamera, ErrorsNameTheFileAndField) {
   EXPECT_EQ(camera.status().code(), StatusCode::kNotFound);
 }
 
+// Found by camera_yaml_fuzzer: a matrix header declaring 3 x 10^9 elements made OpenCV allocate
+// them (24 GB) before it compared them with the data. The size is now checked first.
+TEST(PinholeCamera, RejectsAHugeMatrixHeaderBeforeAllocatingIt) {
+  const std::string path = TempPath("huge_matrix.yml");
+  std::ofstream(path) << "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"
+                         "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 1000000000\n"
+                         "   dt: d\n   data: [ 1. ]\n";
+  auto camera = PinholeCamera::FromOpenCvYaml(path);
+  ASSERT_FALSE(camera.ok());
+  EXPECT_NE(camera.status().message().find("must be 3x3, got 3x1000000000"), std::string::npos)
+      << camera.status().message();
+
+  std::ofstream(path) << "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"
+                         "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+                         "   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n"
+                         "dist_coeffs: !!opencv-matrix\n   rows: 100000\n   cols: 100000\n"
+                         "   dt: d\n   data: [ 0. ]\n";
+  camera = PinholeCamera::FromOpenCvYaml(path);
+  ASSERT_FALSE(camera.ok());
+  EXPECT_NE(camera.status().message().find("4, 5 or 8 coefficients, got 100000x100000"),
+            std::string::npos)
+      << camera.status().message();
+
+  // Nodes of the wrong kind (a list where a map is read, a scalar for the matrix) are errors too.
+  std::ofstream(path) << "%YAML:1.0\ncamera_matrix: [ 1, 2, 3 ]\n";
+  camera = PinholeCamera::FromOpenCvYaml(path);
+  ASSERT_FALSE(camera.ok());
+  EXPECT_NE(camera.status().message().find("not an OpenCV matrix"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
+// Found by camera_yaml_fuzzer: OpenCV's YAML parser throws std::length_error (not a
+// cv::Exception) on this file, which ended the program.
+TEST(PinholeCamera, AFileThatOpenCvsParserThrowsOnIsAnError) {
+  const std::string path = TempPath("length_error.yml");
+  std::ofstream(path) << "%YAML:1.0\nimage_size: [ 640, 480 ]\ncamera_matrix: !!opencv-matrix\n"
+                         "   rows: 0\n   cols: 3\n   dt: f\n"
+                         "   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n"
+                         "dist_coeffs: !!opencv-matrix\n   rows: 8\n   cols: 1\n   : \n"
+                         "ddt   data: [ 0.1, -0.2, 0., 0., 0.05, 0. 0., ., 0. ]\n";
+  const auto camera = PinholeCamera::FromOpenCvYaml(path);
+  ASSERT_FALSE(camera.ok());
+  EXPECT_EQ(camera.status().code(), StatusCode::kDataLoss);
+  EXPECT_NE(camera.status().message().find("is malformed"), std::string::npos)
+      << camera.status().message();
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace vnect

@@ -16,17 +16,11 @@ vnect_benchmark(interpreter_benchmark
   SOURCES interpreter_benchmark.cc
   DEPS vnect_infer)
 
+# The fuzzer's seed (a graph with every op) is written by tflite_fuzz_seed; see the fuzzer's header.
+vnect_fuzzer(tflite_reader_fuzzer
+  SOURCES tflite_reader_fuzzer.cc
+  DEPS vnect_infer)
 if(VNECT_BUILD_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "VNECT_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++")
-  endif()
-  # The engine's sources compiled with libFuzzer and AddressSanitizer instrumentation.
-  add_executable(tflite_reader_fuzzer tflite_reader_fuzzer.cc flatbuffer_reader.cc graph.cc
-                                      tflite_reader.cc reference_ops.cc reference_executor.cc
-                                      xnnpack_executor.cc)
-  target_link_libraries(tflite_reader_fuzzer PRIVATE vnect_core vnect_xnnpack)
-  target_compile_options(tflite_reader_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address)
-  target_link_options(tflite_reader_fuzzer PRIVATE -fsanitize=fuzzer,address)
   add_executable(tflite_fuzz_seed tflite_fuzz_seed.cc)
   target_link_libraries(tflite_fuzz_seed PRIVATE vnect_infer_testing)
 endif()

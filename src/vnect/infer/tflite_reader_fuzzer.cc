@@ -1,6 +1,7 @@
 // libFuzzer target for the TFLite reader: any byte string must parse into a graph that validates
-// or give an error Status, never crash or read out of bounds (built with ASan). A small graph that
-// loads is also run through both backends, so whatever validation admits must execute safely.
+// or give an error Status, never crash or read out of bounds (built with ASan and UBSan,
+// docs/fuzzing.md). A small graph that loads is also run through both backends, so whatever
+// validation admits must execute safely.
 //   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
 //         -DVNECT_BUILD_FUZZERS=ON && cmake --build build-fuzz --target tflite_reader_fuzzer
 //   build-fuzz/src/vnect/infer/tflite_fuzz_seed corpus/every_op.tflite

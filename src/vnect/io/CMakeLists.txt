@@ -18,3 +18,10 @@ vnect_test(io_test
     observation_jsonl_test.cc
     pose_jsonl_test.cc
   DEPS vnect_io)
+
+foreach(reader observation_jsonl pose_jsonl bvh_reader)
+  vnect_fuzzer(${reader}_fuzzer
+    SOURCES ${reader}_fuzzer.cc
+    DEPS vnect_io
+    SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds/${reader})
+endforeach()

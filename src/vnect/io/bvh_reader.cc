@@ -1,6 +1,8 @@
 #include "vnect/io/bvh_reader.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -119,8 +121,17 @@ StatusOr<Eigen::Vector3d> ParseOffset(Tokenizer& tokens) {
   return offset;
 }
 
+// How deep joints may nest; real rigs nest far less deep. The parser recurses once per level, so
+// without a limit a file of nested JOINTs could overflow the stack.
+constexpr int kMaxJointDepth = 256;
+
 // Parses the body of a ROOT or JOINT after its name, up to and including its closing brace.
-Status ParseJointBody(Tokenizer& tokens, int parent, std::string name, BvhClip& clip) {
+// `depth` is 0 for the root.
+Status ParseJointBody(Tokenizer& tokens, int parent, int depth, std::string name, BvhClip& clip) {
+  if (depth > kMaxJointDepth) {
+    return tokens.Error("joints nested at most " + std::to_string(kMaxJointDepth) + " deep",
+                        "JOINT '" + name + "' at depth " + std::to_string(depth));
+  }
   VNECT_RETURN_IF_ERROR(tokens.Expect("{"));
   const int index = static_cast<int>(clip.joints.size());
   clip.joints.emplace_back();
@@ -149,7 +160,7 @@ Status ParseJointBody(Tokenizer& tokens, int parent, std::string name, BvhClip& 
     } else if (token == "JOINT") {
       const std::string child_name(tokens.RestOfLine());
       if (child_name.empty()) return tokens.Error("a joint name after JOINT", "");
-      VNECT_RETURN_IF_ERROR(ParseJointBody(tokens, index, child_name, clip));
+      VNECT_RETURN_IF_ERROR(ParseJointBody(tokens, index, depth + 1, child_name, clip));
     } else if (token == "End") {
       VNECT_RETURN_IF_ERROR(tokens.Expect("Site"));
       VNECT_RETURN_IF_ERROR(tokens.Expect("{"));
@@ -202,7 +213,7 @@ StatusOr<BvhClip> ParseBvh(std::string_view text, const std::string& name) {
   VNECT_RETURN_IF_ERROR(tokens.Expect("ROOT"));
   const std::string root_name(tokens.RestOfLine());
   if (root_name.empty()) return tokens.Error("a joint name after ROOT", "");
-  VNECT_RETURN_IF_ERROR(ParseJointBody(tokens, -1, root_name, clip));
+  VNECT_RETURN_IF_ERROR(ParseJointBody(tokens, -1, 0, root_name, clip));
   {
     const std::string_view token = tokens.Next();
     if (token == "ROOT")
@@ -218,18 +229,21 @@ StatusOr<BvhClip> ParseBvh(std::string_view text, const std::string& name) {
   if (clip.frame_time_s <= 0.0) {
     return tokens.Error("a positive Frame Time", std::to_string(clip.frame_time_s));
   }
-  clip.motion.reserve(static_cast<size_t>(num_frames) * clip.num_channels);
-  for (int f = 0; f < num_frames; ++f) {
-    for (int c = 0; c < clip.num_channels; ++c) {
-      if (tokens.AtEnd()) {
-        return DataLossError(name + ": truncated: 'Frames: " + std::to_string(num_frames) +
-                             "' but the data ends in frame " + std::to_string(f + 1) + " after " +
-                             std::to_string(c) + " of " + std::to_string(clip.num_channels) +
-                             " values");
-      }
-      VNECT_ASSIGN_OR_RETURN(const double value, tokens.NextDouble());
-      clip.motion.push_back(value);
+  // The header's count is not trusted for the allocation: every value takes at least two bytes
+  // of the text ("0 "), so a clip cannot hold more than that (a short file saying 'Frames:
+  // 1000000000' asked for 72 GB before; found by review while fuzzing).
+  const int64_t num_values = int64_t{num_frames} * clip.num_channels;
+  clip.motion.reserve(static_cast<size_t>(std::min<int64_t>(num_values, text.size() / 2 + 1)));
+  for (int64_t i = 0; i < num_values; ++i) {
+    if (tokens.AtEnd()) {
+      return DataLossError(name + ": truncated: 'Frames: " + std::to_string(num_frames) +
+                           "' but the data ends in frame " +
+                           std::to_string(i / clip.num_channels + 1) + " after " +
+                           std::to_string(i % clip.num_channels) + " of " +
+                           std::to_string(clip.num_channels) + " values");
     }
+    VNECT_ASSIGN_OR_RETURN(const double value, tokens.NextDouble());
+    clip.motion.push_back(value);
   }
   if (!tokens.AtEnd()) {
     const std::string_view extra = tokens.Next();

@@ -87,6 +87,30 @@ TEST(BvhReader, MalformedFilesNameTheLine) {
   EXPECT_EQ(ReadBvh("/nonexistent.bvh").status().code(), StatusCode::kNotFound);
 }
 
+// A header's frame count is not an allocation size: 'Frames: 1000000000' in a short file asked
+// for 72 GB before reading a value (found by review while fuzzing: the ASan build ran out of
+// memory); now it is a truncation error.
+TEST(BvhReader, AHugeFrameCountInAShortFileIsTruncated) {
+  const auto clip = ParseBvh(TinyWith("Frames: 2", "Frames: 1000000000"), "tiny.bvh");
+  ASSERT_FALSE(clip.ok());
+  EXPECT_NE(clip.status().message().find("truncated: 'Frames: 1000000000' but the data ends in "
+                                         "frame 3 after 0 of 9 values"),
+            std::string::npos)
+      << clip.status().message();
+}
+
+// Joints nested deeper than any rig are an error, not a stack overflow of the recursive parser
+// (100 000 levels crashed it before; found by review while fuzzing).
+TEST(BvhReader, DeeplyNestedJointsAreAnError) {
+  std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\n";
+  for (int i = 0; i < 100'000; ++i) text += "JOINT j\n{\nOFFSET 0 1 0\n";
+  const auto clip = ParseBvh(text, "deep.bvh");
+  ASSERT_FALSE(clip.ok());
+  EXPECT_NE(clip.status().message().find("expected joints nested at most 256 deep"),
+            std::string::npos)
+      << clip.status().message();
+}
+
 struct SharedClip {
   const char* path;  // Under ${VNECT_DATA_DIR}/bvh.
   int joints;        // ROOT + JOINTs.

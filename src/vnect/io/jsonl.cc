@@ -1,17 +1,62 @@
 #include "vnect/io/jsonl.h"
 
 #include <cmath>
-#include <regex>
+#include <string_view>
 #include <string>
 #include <utility>
 
 namespace vnect::jsonl {
 namespace {
 
-// A bare NaN or infinity where a JSON value would start: after '[', ',' or ':'.
-const std::regex& NonFiniteToken() {
-  static const std::regex kToken(R"(([\[,:]\s*)(-?(?:NaN|nan|Infinity|inf))(?=\s*[\],}]))");
-  return kToken;
+// How deep a line's values may nest.
+constexpr int kMaxNestingDepth = 16;
+
+// The length of a bare NaN or infinity word (optionally negative) at the start of `text`, or 0.
+size_t NonFiniteWordLength(std::string_view text) {
+  const size_t sign = !text.empty() && text[0] == '-' ? 1 : 0;
+  for (std::string_view word : {"NaN", "nan", "Infinity", "inf"}) {
+    if (text.substr(sign, word.size()) == word) return sign + word.size();
+  }
+  return 0;
+}
+
+// `line` with every bare NaN / Infinity that stands where a JSON value would (after '[', ',' or
+// ':', before ']', ',' or '}', outside strings) put in quotes. One pass over the line: a
+// std::regex did this before and recursed once per character, so a long line overflowed the
+// stack.
+std::string QuoteNonFiniteWords(std::string_view line) {
+  std::string out;
+  out.reserve(line.size() + 16);
+  bool in_string = false;
+  char last = '\0';  // The last character outside strings that is not white space.
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < line.size()) {
+        out += line[++i];
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (last == '[' || last == ',' || last == ':') {
+      if (const size_t length = NonFiniteWordLength(line.substr(i)); length > 0) {
+        const size_t next = line.find_first_not_of(" \t", i + length);
+        if (next != std::string_view::npos && std::string_view("],}").find(line[next]) !=
+                                                     std::string_view::npos) {
+          out.append("\"").append(line.substr(i, length)).append("\"");
+          i += length - 1;
+          last = '"';
+          continue;
+        }
+      }
+    }
+    if (c == '"') in_string = true;
+    if (c != ' ' && c != '\t') last = c;
+    out += c;
+  }
+  return out;
 }
 
 bool IsNonFiniteWord(const std::string& s) {
@@ -42,19 +87,33 @@ StatusOr<std::optional<nlohmann::json>> LineReader::Next() {
     ++location_.line;
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (text.find_first_not_of(" \t") == std::string::npos) continue;
+    // nlohmann parses without recursion, but copying, comparing and printing a value recurse once
+    // per level, so a line of 10^5 '[' would overflow the stack in an error message; deeper
+    // values than the formats have (3 levels) are cut off while parsing and refused.
+    bool too_deep = false;
+    const nlohmann::json::parser_callback_t depth_limit =
+        [&too_deep](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+          too_deep = too_deep || depth > kMaxNestingDepth;
+          return !too_deep;
+        };
     // nlohmann reports syntax errors by exception only; they are caught here and nowhere else.
     nlohmann::json value;
     try {
-      value = nlohmann::json::parse(text);
+      value = nlohmann::json::parse(text, depth_limit);
     } catch (const nlohmann::json::exception& e) {
       // Writers such as Python's json module emit bare NaN / Infinity, which are not JSON. Quote
       // them and parse again, so that the field check can say which field is not finite.
-      const std::string quoted = std::regex_replace(text, NonFiniteToken(), "$1\"$2\"");
-      value = nlohmann::json::parse(quoted, nullptr, /*allow_exceptions=*/false);
+      const std::string quoted = QuoteNonFiniteWords(text);
+      value = nlohmann::json::parse(quoted, depth_limit, /*allow_exceptions=*/false);
       if (quoted == text || value.is_discarded()) {
         return InvalidArgumentError(location_.file + ":" + std::to_string(location_.line) +
                                     ": not valid JSON (" + e.what() + ")");
       }
+    }
+    if (too_deep) {
+      return InvalidArgumentError(location_.file + ":" + std::to_string(location_.line) +
+                                  ": values nested deeper than " +
+                                  std::to_string(kMaxNestingDepth) + " levels");
     }
     if (!value.is_object()) {
       return InvalidArgumentError(location_.file + ":" + std::to_string(location_.line) +

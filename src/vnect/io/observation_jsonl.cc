@@ -16,11 +16,16 @@ StatusOr<Observation> ObservationFromJson(const nlohmann::json& line, const Loca
 
   const auto size_it = line.find("image_size");
   if (size_it == line.end()) return FieldError(where, "image_size", "missing");
-  if (!size_it->is_array() || size_it->size() != 2 || !(*size_it)[0].is_number_integer() ||
-      !(*size_it)[1].is_number_integer() || (*size_it)[0].get<int64_t>() <= 0 ||
-      (*size_it)[1].get<int64_t>() <= 0) {
+  // Bounded, so that the values fit the int they are read into (4294967936 read as 640 before).
+  constexpr int64_t kMaxImageSide = 1 << 16;
+  const auto is_side = [](const nlohmann::json& v) {
+    return v.is_number_integer() && v.get<int64_t>() > 0 && v.get<int64_t>() <= kMaxImageSide;
+  };
+  if (!size_it->is_array() || size_it->size() != 2 || !is_side((*size_it)[0]) ||
+      !is_side((*size_it)[1])) {
     return FieldError(where, "image_size",
-                      "expected [width, height] as two positive integers, got " + size_it->dump());
+                      "expected [width, height] as two integers in 1.." +
+                          std::to_string(kMaxImageSide) + ", got " + size_it->dump());
   }
   obs.image_size = {(*size_it)[0].get<int>(), (*size_it)[1].get<int>()};
 

@@ -92,6 +92,12 @@ INSTANTIATE_TEST_SUITE_P(
                             "field 'joints_3d[0][0]': not a finite number (NaN)"},
                     BadCase{"inf", Edited("[[0.0,0.0,1.0]", "[[0.0,-Infinity,1.0]"),
                             "field 'joints_3d[0][1]': not a finite number"},
+                    // A std::regex quoted bare NaNs before and overflowed the stack on a long
+                    // line (here 10^6 spaces; a crash before, found by review while fuzzing).
+                    BadCase{"nan_after_long_space",
+                            Edited("[[0.0,0.0,1.0]", "[[" + std::string(1'000'000, ' ') +
+                                                         "NaN,0.0,1.0]"),
+                            "field 'joints_3d[0][0]': not a finite number (NaN)"},
                     BadCase{"overflow", Edited("[[0.0,0.0,1.0]", "[[0.0,1e999,1.0]"),
                             "number overflow parsing '1e999'"},
                     BadCase{"conf", Edited("[100.25,200.5,0.5]", "[100.25,200.5,1.5]"),
@@ -99,11 +105,25 @@ INSTANTIATE_TEST_SUITE_P(
                     BadCase{"string", Edited("[100.25,200.5,0.5]", "[\"x\",200.5,0.5]"),
                             "field 'keypoints_2d[0][0]': expected a number"},
                     BadCase{"image_size", Edited("[1280,720]", "[1280]"), "field 'image_size'"},
+                    BadCase{"image_size_beyond_int", Edited("[1280,720]", "[4294967936,720]"),
+                            "field 'image_size': expected [width, height] as two integers"},
                     BadCase{"timestamp", Edited("\"timestamp_us\":34333", "\"timestamp_us\":1000"),
                             "field 'timestamp_us': 1000 does not increase"},
                     BadCase{"frame", Edited("\"frame\":1", "\"frame\":0"),
                             "field 'frame': 0 does not increase"}),
     [](const testing::TestParamInfo<BadCase>& info) { return info.param.name; });
+
+// Printing a value recurses once per level: a field nested 10^5 deep crashed the error message
+// that quotes it (found by review while fuzzing); lines deeper than the formats are refused.
+TEST(ObservationJsonl, DeeplyNestedValuesAreAnError) {
+  const std::string path = WriteFile(
+      "obs_deep.jsonl", "{\"frame\":" + std::string(100'000, '[') + std::string(100'000, ']') + "}\n");
+  const auto read = ReadObservations(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find(path + ":1: values nested deeper than 16 levels"),
+            std::string::npos)
+      << read.status().message();
+}
 
 TEST(ObservationJsonl, MissingFileIsNotFound) {
   const auto read = ReadObservations("/nonexistent/obs.jsonl");

@@ -15,3 +15,11 @@ set_source_files_properties(websocket_server.cc websocket_server_test.cc
 vnect_test(stream_test
   SOURCES vmc_sender_test.cc websocket_server_test.cc
   DEPS vnect_stream vnect_skeleton vnect_io Threads::Threads)
+
+vnect_fuzzer(websocket_request_fuzzer
+  SOURCES websocket_request_fuzzer.cc
+  DEPS Threads::Threads
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds/websocket_request)
+if(TARGET websocket_request_fuzzer)
+  set_source_files_properties(websocket_request_fuzzer.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+endif()

@@ -6,6 +6,11 @@ vnect_module(location_map
   PUBLIC_DEPS vnect_regressor vnect_tracking vnect_infer opencv_core opencv_imgproc opencv_dnn
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
+vnect_fuzzer(model_description_fuzzer
+  SOURCES model_description_fuzzer.cc
+  DEPS vnect_location_map
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds/model_description)
+
 # Test and benchmark networks are generated at build time with Debian's python3-onnx (the
 # interpreter in /usr/bin: a pyenv or venv python3 on PATH usually lacks the Debian packages).
 find_program(VNECT_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
