@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# Runs every test of a build made by scripts/setup.sh.  Usage: bash scripts/test.sh
+# Runs every test, installing and building first where that is not done yet (scripts/setup.sh,
+# which skips in seconds what is already done). Arguments go to ctest, e.g. -R io_test.
+# Usage: bash scripts/test.sh [ctest arguments]      (env: BUILD_DIR=build, JOBS=2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
-ctest --test-dir "${BUILD_DIR}" --output-on-failure -j 2 --timeout 600
+bash scripts/setup.sh
+echo "== testing"
+ctest --test-dir "${BUILD_DIR}" --output-on-failure -j 2 --timeout 600 "$@"
