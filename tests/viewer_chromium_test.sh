@@ -3,8 +3,9 @@
 # `vnect run --websocket` serves. The shared video, looped 4 times (33 s, so that a slow browser
 # start on a loaded machine still finds the stream), is replayed at its own frame rate
 # (--realtime), as a camera would deliver it, while tools/js/check_viewer.mjs opens the page, waits
-# for 20 pose lines and checks the drawing (a tracked, upright, person-sized skeleton; no console
-# error); then the run is stopped with SIGINT and must exit cleanly.
+# for 20 pose lines and for the floor to be known, and checks the drawing (a tracked, upright,
+# person-sized skeleton standing on the floor grid; no console error); then the run is stopped
+# with SIGINT and must exit cleanly.
 # Usage: viewer_chromium_test.sh VNECT_BINARY DATA_DIR SOURCE_DIR
 # Skipped (77) without Chromium or tools/js/node_modules, a failure under CI (scripts/setup.sh
 # installs both).
@@ -31,6 +32,6 @@ for _ in $(seq 100); do
   kill -0 "$RUN_PID" 2>/dev/null || { cat "$WORK/run.err"; fail "vnect run exited early"; }
   sleep 0.1
 done
-CHROMIUM=$CHROMIUM node "$JS/check_viewer.mjs" "$SOURCE/tools/web/viewer.html" "$PORT" 20
+CHROMIUM=$CHROMIUM node "$JS/check_viewer.mjs" "$SOURCE/tools/web/viewer.html" "$PORT" 20 floor
 interrupt_and_expect_clean_exit "$RUN_PID" "$WORK/run.err"
 echo "PASSED"

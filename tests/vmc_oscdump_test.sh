@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # CI test: `vnect run --vmc` on the shared video, received by liblo's own `oscdump` (a real OSC
-# receiver): one /VMC/Ext/OK 1 per tracked frame of the pose lines, 16 bones per frame, the root in
-# front of the camera (Unity frame: z < 0) at a plausible distance (1–6 m), and, with
-# --calibration-frames, bone offsets that are the fitted (calibrated) skeleton's: each bone's
-# length in the last bundle equals the distance of its joints in the last pose line.
+# receiver). With --vmc-frame camera: one /VMC/Ext/OK 1 per tracked frame of the pose lines, 16
+# bones per frame, the root in front of the camera (Unity frame: z < 0) at a plausible distance
+# (1–6 m), and, with --calibration-frames, bone offsets that are the fitted (calibrated)
+# skeleton's: each bone's length in the last bundle equals the distance of its joints in the last
+# pose line. With the default --vmc-frame world and a given floor: every frame's hips (Root/Pos +
+# the Hips bone's offset) are the pose line's joints_3d_world pelvis in Unity's axes (X ↦ −x).
 # Usage: vmc_oscdump_test.sh VNECT_BINARY DATA_DIR
 # Skipped (77) without oscdump, a failure under CI (scripts/setup.sh installs it).
 set -euo pipefail
@@ -18,7 +20,8 @@ BACKGROUND_PIDS+=("$DUMP_PID")
 sleep 0.5
 # At the video's own rate, as a camera would send: a receiver is not flooded faster than live.
 "$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --model lite --max-frames 50 \
-  --realtime --calibration-frames 10 --vmc "$PORT" --json "$WORK/poses.jsonl" --quiet
+  --realtime --calibration-frames 10 --vmc "$PORT" --vmc-frame camera --json "$WORK/poses.jsonl" \
+  --quiet
 sleep 0.5
 kill "$DUMP_PID"; wait "$DUMP_PID" 2>/dev/null || true
 
@@ -59,5 +62,38 @@ for name, (j, p) in bones.items():
     worst = max(worst, abs(fitted_mm - sent_mm))
 print(f"bone offsets: worst |sent - fitted| {worst:.3f} mm over {len(bones)} bones")
 sys.exit(0 if worst < 0.05 else 1)
+PY
+
+# The floor frame (the default), with a given floor so that it is known from the first frame.
+oscdump -L "$PORT" > "$WORK/world.txt" 2>&1 &
+DUMP_PID=$!
+BACKGROUND_PIDS+=("$DUMP_PID")
+sleep 0.5
+"$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --model lite --max-frames 30 \
+  --realtime --camera-height-mm 1200 --camera-pitch-deg 10 --vmc "$PORT" \
+  --json "$WORK/world.jsonl" --quiet
+sleep 0.5
+kill "$DUMP_PID"; wait "$DUMP_PID" 2>/dev/null || true
+python3 - "$WORK/world.txt" "$WORK/world.jsonl" <<'PY' || fail "VMC's root is not in the floor frame"
+import json, sys
+roots, hips = [], []
+for line in open(sys.argv[1]):
+    f = line.split()
+    if len(f) >= 10 and f[-10] == "/VMC/Ext/Root/Pos":
+        roots.append([float(v) for v in f[-7:-4]])
+    if len(f) >= 10 and f[-10] == "/VMC/Ext/Bone/Pos" and f[-8] == '"Hips"':
+        hips.append([float(v) for v in f[-7:-4]])
+lines = [json.loads(l) for l in open(sys.argv[2])]
+world = [l["joints_3d_world"][14] for l in lines if l["state"] != "untracked"]
+if not world or len(roots) != len(world) or len(hips) != len(world):
+    print(f"{len(world)} tracked frames with world joints, {len(roots)} roots, {len(hips)} hips sent")
+    sys.exit(1)
+worst = 0.0
+for root, hip, pelvis in zip(roots, hips, world):
+    unity_mm = [-pelvis[0], pelvis[1], pelvis[2]]
+    worst = max(worst, max(abs(1000.0 * (r + h) - u) for r, h, u in zip(root, hip, unity_mm)))
+print(f"floor frame: {len(world)} frames, worst |sent hips - world pelvis| {worst:.2f} mm; "
+      f"first pelvis height {world[0][1]:.0f} mm")
+sys.exit(0 if worst < 1.0 else 1)
 PY
 echo "PASSED"

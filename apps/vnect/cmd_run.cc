@@ -115,6 +115,12 @@ int RunRun(int argc, char** argv) {
   app.add_option("--vmc", vmc_address,
                  "stream to a VMC receiver (VSeeFace, VMagicMirror, EVMC4U...) at [HOST:]PORT, "
                  "e.g. 39539 or 127.0.0.1:39539");
+  std::string vmc_frame = "world";
+  app.add_option("--vmc-frame", vmc_frame,
+                 "world: VMC's root stands on the estimated floor once it is known (Y up); camera: "
+                 "in the camera's frame")
+      ->check(CLI::IsMember({"world", "camera"}))
+      ->capture_default_str();
   int websocket_port = -1;
   app.add_option("--websocket", websocket_port,
                  "serve pose lines to WebSocket clients on this port (tools/web/viewer.html)");
@@ -146,6 +152,7 @@ int RunRun(int argc, char** argv) {
   }
 
   options.outputs.bvh_floor_frame = bvh_frame == "world";
+  options.outputs.vmc_floor_frame = vmc_frame == "world";
   auto parsed_smoothing = ParseSmoothing(smoothing);
   if (!parsed_smoothing.ok()) {
     std::fprintf(stderr, "vnect run: %s\n", parsed_smoothing.status().ToString().c_str());

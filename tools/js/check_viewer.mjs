@@ -1,12 +1,16 @@
 // Opens tools/web/viewer.html in headless Chromium against a running `vnect run --websocket PORT`
 // and checks what a user would see: the page connects, receives pose lines, logs no error, and
-// draws an upright, person-sized skeleton.
-// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES   (env CHROMIUM: the browser binary,
-// default /usr/bin/chromium). Exit 0 = all checks hold; 1 = a check failed (the reason on stderr).
+// draws an upright, person-sized skeleton. With `floor`, it also waits for a pose line whose floor
+// is known and checks that the floor grid is drawn under the skeleton: its rows span the
+// skeleton's lowest row (the feet stand on it).
+// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [floor]   (env CHROMIUM: the browser
+// binary, default /usr/bin/chromium). Exit 0 = all checks hold; 1 = a check failed (the reason on
+// stderr).
 import { chromium } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
 
-const [viewerPath, port, minFramesArg] = process.argv.slice(2);
+const [viewerPath, port, minFramesArg, floorArg] = process.argv.slice(2);
+const wantFloor = floorArg === 'floor';
 if (!viewerPath || !port || !minFramesArg) {
   console.error('usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES');
   process.exit(2);
@@ -15,6 +19,9 @@ const minFrames = Number(minFramesArg);
 // The viewer's bone colour (#4cf) and the share of the window's height a standing person of
 // about 1.7 m fills at its scale (2.4 m per window height): about 0.7; 0.4 allows bent poses.
 const BONE_RGB = [0x44, 0xcc, 0xff];
+const FLOOR_RGB = [0x33, 0xaa, 0x66];  // viewer.html's FLOOR_COLOUR.
+// Floor pixels expected at least: 9 + 9 grid lines 2 px wide, most of them hundreds of px long.
+const MIN_FLOOR_PIXELS = 2000;
 const MIN_HEIGHT_FRACTION = 0.4;
 
 const browser = await chromium.launch({
@@ -34,10 +41,15 @@ try {
     n => /^vnect: (\d+) frames$/.test(document.title) &&
          Number(document.title.match(/(\d+)/)[1]) >= n,
     minFrames, { timeout: 60000 });
+  if (wantFloor) {
+    await page.waitForFunction(
+        () => /floor (estimated|given)/.test(document.getElementById('status').textContent),
+        null, { timeout: 60000 });
+  }
   const status = await page.textContent('#status');
   // Two animation frames, so the canvas shows the latest pose.
   await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const drawing = await page.evaluate(([r, g, b]) => {
+  const scan = rgb => page.evaluate(([r, g, b]) => {
     const canvas = document.getElementById('view');
     const pixels = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
     let count = 0, top = canvas.height, bottom = -1;
@@ -50,11 +62,23 @@ try {
       }
     }
     return { count, top, bottom, height: canvas.height };
-  }, BONE_RGB);
+  }, rgb);
+  const drawing = await scan(BONE_RGB);
   const fraction = drawing.count ? (drawing.bottom - drawing.top) / drawing.height : 0;
   console.log(`status "${status}"; ${drawing.count} bone pixels spanning rows ` +
               `${drawing.top}..${drawing.bottom} (${(100 * fraction).toFixed(0)}% of the height)`);
   if (!/\(tracked\)/.test(status)) problems.push(`status does not show a tracked frame: "${status}"`);
+  if (wantFloor) {
+    const floor = await scan(FLOOR_RGB);
+    console.log(`floor: ${floor.count} grid pixels spanning rows ${floor.top}..${floor.bottom}`);
+    if (!/floor (estimated|given)/.test(status)) problems.push(`no floor in the status: "${status}"`);
+    if (floor.count < MIN_FLOOR_PIXELS) {
+      problems.push(`${floor.count} floor grid pixels, expected at least ${MIN_FLOOR_PIXELS}`);
+    } else if (drawing.bottom < floor.top || drawing.bottom > floor.bottom) {
+      problems.push(`the skeleton's lowest row ${drawing.bottom} is not on the floor grid ` +
+                    `(rows ${floor.top}..${floor.bottom})`);
+    }
+  }
   if (fraction < MIN_HEIGHT_FRACTION) {
     problems.push(`the skeleton spans ${(100 * fraction).toFixed(0)}% of the height, ` +
                   `expected at least ${100 * MIN_HEIGHT_FRACTION}%`);

@@ -12,4 +12,13 @@ FrameTransform UnityFromCamera() {
   return unity_from_camera;
 }
 
+FrameTransform UnityFromWorld() {
+  static const FrameTransform unity_from_world(Eigen::Vector3d(-1.0, 1.0, 1.0).asDiagonal());
+  return unity_from_world;
+}
+
+FrameTransform WorldFromCamera(const Eigen::Isometry3d& world_from_camera) {
+  return FrameTransform(world_from_camera.linear(), world_from_camera.translation());
+}
+
 }  // namespace vnect

@@ -21,4 +21,13 @@ FrameTransform BvhFromCamera();
 // rotation matrix (and its quaternion) as it is. Units stay the caller's (mm; VMC scales to m).
 FrameTransform UnityFromCamera();
 
+// Unity's axes from the floor frame (geometry/floor_frame.h: Y up, X the camera's right laid flat,
+// Z back towards the camera), as UnityFromCamera() is from camera space: the camera's right is
+// Unity's −x, up is +y, and the camera looks along −z, so X ↦ −x, Y ↦ y, Z ↦ z. Composed with a
+// frame's world_from_camera, the avatar stands upright on Unity's ground plane (y = 0).
+FrameTransform UnityFromWorld();
+
+// The floor frame of a pose (its world_from_camera) as a FrameTransform.
+FrameTransform WorldFromCamera(const Eigen::Isometry3d& world_from_camera);
+
 }  // namespace vnect

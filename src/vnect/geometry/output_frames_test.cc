@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vnect/geometry/floor_frame.h"
 #include "vnect/geometry/rotation.h"
 
 namespace vnect {
@@ -54,6 +55,30 @@ TEST(UnityFromCamera, LeavesRotationsAsTheyAre) {
       EXPECT_NEAR(t.Rotation(r).determinant(), 1.0, 1e-12);
     }
   }
+}
+
+// For a level camera the floor frame is camera space turned up (Y up, Z back to the camera), so
+// Unity's axes reached through it are UnityFromCamera()'s; for a pitched camera, Unity's y is the
+// floor's normal, not the camera's up.
+TEST(UnityFromWorld, AgreesWithUnityFromCameraForALevelCameraAndStandsOnAPitchedFloor) {
+  const GroundPlane level = *GroundFromCameraPose(1500.0, 0.0);
+  const FrameTransform level_unity =
+      UnityFromWorld() * WorldFromCamera(FloorFromCamera(level, Eigen::Vector3d(0, 0, 3000)));
+  EXPECT_LT((level_unity.linear() - UnityFromCamera().linear()).norm(), 1e-12);
+  EXPECT_FALSE(level_unity.PreservesHandedness());
+
+  const GroundPlane pitched = *GroundFromCameraPose(1500.0, 20.0);
+  const Eigen::Vector3d pelvis(300.0, 200.0, 4000.0);
+  const FrameTransform unity_from_camera =
+      UnityFromWorld() * WorldFromCamera(FloorFromCamera(pitched, pelvis));
+  EXPECT_LT((unity_from_camera.Direction(pitched.normal) - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+  // The origin is on the floor under the pelvis: the pelvis is straight above it, at its height.
+  const Eigen::Vector3d pelvis_in_unity = unity_from_camera.Point(pelvis);
+  EXPECT_NEAR(pelvis_in_unity.x(), 0.0, 1e-9);
+  EXPECT_NEAR(pelvis_in_unity.z(), 0.0, 1e-9);
+  EXPECT_NEAR(pelvis_in_unity.y(), pitched.HeightMm(pelvis), 1e-9);
+  // The camera's right stays Unity's −x (as in UnityFromCamera), laid flat.
+  EXPECT_LT(unity_from_camera.Direction(kCameraRight).x(), -0.99);
 }
 
 }  // namespace

@@ -174,7 +174,7 @@ FrameTransform BvhFromCameraFor(const SkeletonPose& pose, bool floor_frame,
                                 const FrameTransform& fallback) {
   if (!floor_frame || !pose.world_from_camera.has_value()) return fallback;
   // The floor frame is already BVH's axes (Y up, right-handed, the camera on +Z).
-  return FrameTransform(pose.world_from_camera->linear(), pose.world_from_camera->translation());
+  return WorldFromCamera(*pose.world_from_camera);
 }
 
 FrameTransform FirstBvhFromCamera(std::span<const SkeletonPose> poses, bool floor_frame) {

@@ -56,7 +56,8 @@ StatusOr<std::unique_ptr<SinkList>> OpenRunOutputs(const RunOutputsOptions& opti
     sinks->Add(std::move(overlay));
   }
   if (options.vmc) {
-    VNECT_ASSIGN_OR_RETURN(std::unique_ptr<VmcSink> vmc, VmcSink::Open(*options.vmc));
+    VNECT_ASSIGN_OR_RETURN(std::unique_ptr<VmcSink> vmc,
+                           VmcSink::Open(*options.vmc, options.vmc_floor_frame));
     sinks->Add(std::move(vmc));
   }
   if (options.websocket) {

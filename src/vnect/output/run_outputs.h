@@ -31,6 +31,9 @@ struct RunOutputsOptions {
   OverlayOptions overlay;
   // Stream every pose to a VMC receiver (OSC over UDP); unset = none.
   std::optional<VmcSenderOptions> vmc;
+  // Send VMC's root in the floor frame once the floor is known (--vmc-frame world, the default), or
+  // in the camera's frame (--vmc-frame camera).
+  bool vmc_floor_frame = true;
   // Serve every pose line to WebSocket clients; unset = none.
   std::optional<WebSocketServerOptions> websocket;
 

@@ -1,17 +1,20 @@
 #include "vnect/output/vmc_sink.h"
 
-#include "vnect/geometry/output_frames.h"
-
 namespace vnect {
 
-StatusOr<std::unique_ptr<VmcSink>> VmcSink::Open(const VmcSenderOptions& options) {
+StatusOr<std::unique_ptr<VmcSink>> VmcSink::Open(const VmcSenderOptions& options,
+                                                 bool floor_frame) {
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<VmcSender> sender, VmcSender::Create(options));
-  return std::unique_ptr<VmcSink>(new VmcSink(std::move(sender)));
+  return std::unique_ptr<VmcSink>(new VmcSink(std::move(sender), floor_frame));
 }
 
 Status VmcSink::Write(const FrameResult& result) {
   CHECK(result.skeleton != nullptr) << "a frame result without its skeleton";
-  sender_->Send(result.pose, *result.skeleton, UnityFromCamera());
+  const SkeletonPose& pose = result.pose;
+  if (floor_frame_ && pose.state != TrackingState::kUntracked && pose.world_from_camera) {
+    unity_from_camera_ = UnityFromWorld() * WorldFromCamera(*pose.world_from_camera);
+  }
+  sender_->Send(pose, *result.skeleton, unity_from_camera_);
   return OkStatus();
 }
 

@@ -2,25 +2,33 @@
 
 #include <memory>
 
+#include "vnect/geometry/output_frames.h"
 #include "vnect/output/frame_sink.h"
 #include "vnect/stream/vmc_sender.h"
 
 namespace vnect {
 
 // Every frame to a VMC receiver (stream/vmc_sender.h), with the bone offsets of the frame's own
-// skeleton (the calibrated one once calibration is done), in UnityFromCamera()
-// (geometry/output_frames.h); that one call is where a floor frame's per-frame transform goes.
+// skeleton (the calibrated one once calibration is done). With `floor_frame` the root is sent in
+// the frame's floor frame (UnityFromWorld() · world_from_camera, geometry/output_frames.h: the
+// avatar stands on Unity's ground, upright whatever the camera's pitch) once the floor is known;
+// until then, or without `floor_frame`, in UnityFromCamera(). A live stream cannot hold frames
+// back as the BVH sink does, so the avatar moves once, from the camera's frame to the floor's, when
+// the floor becomes known.
 class VmcSink : public FrameSink {
  public:
-  static StatusOr<std::unique_ptr<VmcSink>> Open(const VmcSenderOptions& options);
+  static StatusOr<std::unique_ptr<VmcSink>> Open(const VmcSenderOptions& options, bool floor_frame);
 
   Status Write(const FrameResult& result) override;
   Status Finish() override { return OkStatus(); }
 
  private:
-  explicit VmcSink(std::unique_ptr<VmcSender> sender) : sender_(std::move(sender)) {}
+  VmcSink(std::unique_ptr<VmcSender> sender, bool floor_frame)
+      : sender_(std::move(sender)), floor_frame_(floor_frame) {}
 
   std::unique_ptr<VmcSender> sender_;
+  bool floor_frame_;
+  FrameTransform unity_from_camera_ = UnityFromCamera();  // The last tracked frame's.
 };
 
 }  // namespace vnect

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vnect/core/joints.h"
+#include "vnect/geometry/floor_frame.h"
 
 namespace vnect {
 namespace {
@@ -89,6 +90,63 @@ void DrawInset(cv::Mat& image, const SkeletonPose& pose, const OverlayOptions& o
                std::max(1, side / 120), 1.0);
 }
 
+// Points nearer the camera than this are not drawn: their projection runs off to infinity.
+constexpr double kMinGridDepthMm = 100.0;
+
+// The floor grid in the floor frame (y = −kToeJointHeightMm: the real floor), lines parallel to X
+// and Z through multiples of the spacing, around the floor point under the pelvis; each line is cut
+// into short pieces so that the lens distortion bends it as it bends the floor in the image, and a
+// piece is drawn only when both ends are in front of the camera and their pinhole projection near
+// the image (a distortion polynomial far outside the field of view folds back into it).
+void DrawFloorGrid(cv::Mat& image, const SkeletonPose& pose, const PinholeCamera& camera,
+                   const OverlayOptions& options) {
+  const Eigen::Isometry3d camera_from_world = pose.world_from_camera->inverse();
+  const Eigen::Vector3d pelvis = *pose.world_from_camera * pose.joints_3d_global_mm[kPelvis];
+  const double spacing = options.floor_grid_spacing_mm;
+  const int lines = static_cast<int>(std::floor(options.floor_grid_extent_mm / spacing));
+  const double centre_x = spacing * std::round(pelvis.x() / spacing);
+  const double centre_z = spacing * std::round(pelvis.z() / spacing);
+  constexpr int kPiecesPerSpacing = 5;
+  const double piece = spacing / kPiecesPerSpacing;
+  const cv::Rect2d near_image(-camera.width(), -camera.height(), 3.0 * camera.width(),
+                              3.0 * camera.height());
+  auto in_view = [&](const Eigen::Vector3d& p) {
+    if (p.z() < kMinGridDepthMm) return false;
+    const Eigen::Vector2d px = camera.Project(p);
+    return near_image.contains(cv::Point2d(px.x(), px.y()));
+  };
+  for (int along_x = 0; along_x < 2; ++along_x) {
+    for (int line = -lines; line <= lines; ++line) {
+      for (int k = -lines * kPiecesPerSpacing; k < lines * kPiecesPerSpacing; ++k) {
+        const double across = line * spacing, from = k * piece, to = (k + 1) * piece;
+        auto world = [&](double along) {
+          return along_x ? Eigen::Vector3d(centre_x + along, -kToeJointHeightMm, centre_z + across)
+                         : Eigen::Vector3d(centre_x + across, -kToeJointHeightMm, centre_z + along);
+        };
+        const Eigen::Vector3d a = camera_from_world * world(from);
+        const Eigen::Vector3d b = camera_from_world * world(to);
+        if (!in_view(a) || !in_view(b)) continue;
+        const Eigen::Vector2d pa = camera.ProjectDistorted(a), pb = camera.ProjectDistorted(b);
+        cv::line(image, ToFixed(pa.x(), pa.y()), ToFixed(pb.x(), pb.y()), kFloorGridColour, 1,
+                 cv::LINE_AA, kShift);
+      }
+    }
+  }
+}
+
+// A ring on each foot point the grounding holds as planted.
+void DrawPlantedFeet(cv::Mat& image, const SkeletonPose& pose, const PinholeCamera& camera,
+                     int thickness) {
+  for (int i = 0; i < kNumFootPoints; ++i) {
+    if (!(*pose.contacts)[i]) continue;
+    const Eigen::Vector3d& p = pose.joints_3d_global_mm[kFootJoints[i]];
+    if (p.z() < kMinGridDepthMm) continue;
+    const Eigen::Vector2d px = camera.ProjectDistorted(p);
+    cv::circle(image, ToFixed(px.x(), px.y()), (4 * thickness + 2) << kShift, kPlantedFootColour,
+               thickness + 1, cv::LINE_AA, kShift);
+  }
+}
+
 }  // namespace
 
 Status OverlayOptions::Validate() const {
@@ -99,6 +157,12 @@ Status OverlayOptions::Validate() const {
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0)) {
     return InvalidArgumentError("min_confidence must be in [0, 1]");
   }
+  if (!(floor_grid_spacing_mm > 0.0)) {
+    return InvalidArgumentError("floor_grid_spacing_mm must be positive");
+  }
+  if (!(floor_grid_extent_mm >= 0.0 && floor_grid_extent_mm <= 100.0 * floor_grid_spacing_mm)) {
+    return InvalidArgumentError("floor_grid_extent_mm must be in [0, 100 spacings]");
+  }
   return OkStatus();
 }
 
@@ -108,6 +172,9 @@ cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeC
   const int thickness = std::max(1, image.rows / 270);
   const bool tracked = pose.state != TrackingState::kUntracked;
 
+  if (tracked && camera != nullptr && pose.world_from_camera.has_value()) {
+    DrawFloorGrid(image, pose, *camera, options);
+  }
   if (tracked && camera != nullptr) {
     // The fitted skeleton P^G projected through the camera, dim and thick, under the CNN's. The
     // keypoints are where the lens put the joints, so the projection goes through its distortion.
@@ -117,6 +184,9 @@ cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeC
     };
     auto in_front = [&](int j) { return pose.joints_3d_global_mm[j].z() > 1.0; };
     DrawSkeleton(image, project, in_front, thickness * 2 + 1, 0.55);
+  }
+  if (tracked && camera != nullptr && pose.contacts.has_value()) {
+    DrawPlantedFeet(image, pose, *camera, thickness);
   }
   if (tracked && pose.keypoints_2d) {
     const Keypoints2D& keypoints = *pose.keypoints_2d;

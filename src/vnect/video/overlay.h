@@ -18,6 +18,10 @@ struct OverlayOptions {
   double inset_extent_mm = 2200.0;
   // Keypoints with less confidence are not drawn, in [0, 1].
   double min_confidence = 0.1;
+  // The floor grid, once the floor is known: lines this far apart (mm, > 0) ...
+  double floor_grid_spacing_mm = 500.0;
+  // ... out to this distance from the point of the floor under the person (mm, >= 0; 0 = no grid).
+  double floor_grid_extent_mm = 3000.0;
 
   Status Validate() const;
 };
@@ -26,7 +30,13 @@ struct OverlayOptions {
 // fitted skeleton's projection when `camera` is given (through its lens distortion, as the image
 // was taken: PinholeCamera::ProjectDistorted), a small view of the fitted 3D skeleton, and a line
 // with the frame index and tracking state. Untracked frames get only the status line. Right-side
-// bones are drawn red, left-side blue, the spine green.
+// bones are drawn red, left-side blue, the spine green. Once the floor is known (the pose has a
+// world_from_camera) and with `camera`: the floor grid (kFloorGridColour) on the real floor, a
+// standing toe joint's height (floor_frame.h, kToeJointHeightMm) under the toe-joint plane, fixed
+// in the floor frame, around the person; and a ring (kPlantedFootColour) on each planted foot point.
+inline const cv::Scalar kFloorGridColour(60, 200, 120);   // BGR: green-teal.
+inline const cv::Scalar kPlantedFootColour(0, 230, 255);  // BGR: yellow.
+
 cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeCamera* camera,
                     const OverlayOptions& options);
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "vnect/geometry/floor_frame.h"
+
 namespace vnect {
 namespace {
 
@@ -104,7 +106,73 @@ TEST(DrawOverlay, ProjectsTheFittedSkeletonThroughTheLensDistortion) {
   }
 }
 
+// Pixels of `image` within `radius` of `px` whose colour is within 60 (sum over channels) of
+// `colour`, as anti-aliased thin lines on black come out.
+int PixelsOfColourNear(const cv::Mat& image, const Eigen::Vector2d& px, int radius,
+                       const cv::Scalar& colour) {
+  int count = 0;
+  for (int v = static_cast<int>(px.y()) - radius; v <= static_cast<int>(px.y()) + radius; ++v) {
+    for (int u = static_cast<int>(px.x()) - radius; u <= static_cast<int>(px.x()) + radius; ++u) {
+      if (u < 0 || v < 0 || u >= image.cols || v >= image.rows) continue;
+      const cv::Vec3b p = image.at<cv::Vec3b>(v, u);
+      const double distance = std::abs(p[0] - colour[0]) + std::abs(p[1] - colour[1]) +
+                              std::abs(p[2] - colour[2]);
+      if (distance < 60.0) ++count;
+    }
+  }
+  return count;
+}
+
+// A camera 1.5 m above the floor pitched 15° down, the person 3 m away with the floor known: the
+// grid lies where the floor projects (on grid lines, not between them), nothing above the
+// horizon, and a planted toe gets its ring.
+TEST(DrawOverlay, DrawsTheFloorGridWhereTheFloorProjectsAndRingsPlantedFeet) {
+  const cv::Matx33d k(500, 0, 320, 0, 500, 240, 0, 0, 1);
+  const PinholeCamera camera(500, 500, 320, 240, 640, 480);
+  const cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+  SkeletonPose pose = StandingPose(k);
+  pose.keypoints_2d.reset();
+  OverlayOptions options;
+  options.inset_fraction = 0.0;
+  const cv::Mat without_floor = DrawOverlay(frame, pose, &camera, options);
+
+  const GroundPlane toe_plane = *ToePlaneFromCameraPose(1500.0, 15.0);
+  pose.world_from_camera = FloorFromCamera(toe_plane, pose.joints_3d_global_mm[kPelvis]);
+  FootContacts contacts{};
+  contacts[1] = true;  // r_toe.
+  pose.contacts = contacts;
+  const cv::Mat drawn = DrawOverlay(frame, pose, &camera, options);
+  const Eigen::Isometry3d camera_from_world = pose.world_from_camera->inverse();
+  auto image_of = [&](double x, double z) {
+    return camera.ProjectDistorted(camera_from_world * Eigen::Vector3d(x, -kToeJointHeightMm, z));
+  };
+  // The origin is under the pelvis; lines run through multiples of 500 mm, out to 3 m. Points on
+  // lines, away from the person's drawing: on them the grid colour, half-way between lines none.
+  for (const Eigen::Vector2d& on_line : {image_of(1000, 250), image_of(-1500, -750),
+                                         image_of(750, -1000), image_of(-2000, 0)}) {
+    ASSERT_TRUE(cv::Rect(0, 0, 640, 480).contains(cv::Point(on_line.x(), on_line.y())));
+    EXPECT_GT(PixelsOfColourNear(drawn, on_line, 1, kFloorGridColour), 0) << on_line.transpose();
+    EXPECT_EQ(PixelsOfColourNear(without_floor, on_line, 1, kFloorGridColour), 0);
+  }
+  for (const Eigen::Vector2d& between : {image_of(1250, 250), image_of(-1750, -750)}) {
+    EXPECT_EQ(PixelsOfColourNear(drawn, between, 2, kFloorGridColour), 0) << between.transpose();
+  }
+  // The horizon is f·tan(15°) = 134 px above the centre, at row 106: nothing of the grid above.
+  EXPECT_EQ(PixelsOfColourNear(drawn(cv::Rect(0, 0, 640, 100)), Eigen::Vector2d(320, 50), 320,
+                               kFloorGridColour), 0);
+  EXPECT_GT(PixelsOfColourNear(drawn(cv::Rect(0, 110, 640, 370)), Eigen::Vector2d(320, 185), 320,
+                               kFloorGridColour), 1000);
+  // The planted right toe has a ring around it (radius 4·thickness + 2 = 6 px); the left does not.
+  const Eigen::Vector2d r_toe = camera.ProjectDistorted(pose.joints_3d_global_mm[kRightToe]);
+  const Eigen::Vector2d l_toe = camera.ProjectDistorted(pose.joints_3d_global_mm[kLeftToe]);
+  EXPECT_GT(PixelsOfColourNear(drawn, r_toe, 8, kPlantedFootColour), 10);
+  EXPECT_EQ(PixelsOfColourNear(drawn, l_toe, 8, kPlantedFootColour), 0);
+  EXPECT_EQ(PixelsOfColourNear(without_floor, r_toe, 8, kPlantedFootColour), 0);
+}
+
 TEST(OverlayOptions, Validates) {
+  EXPECT_FALSE((OverlayOptions{.floor_grid_spacing_mm = 0.0}).Validate().ok());
+  EXPECT_FALSE((OverlayOptions{.floor_grid_extent_mm = -1.0}).Validate().ok());
   OverlayOptions options;
   EXPECT_TRUE(options.Validate().ok());
   options.inset_fraction = 1.5;
