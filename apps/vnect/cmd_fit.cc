@@ -9,7 +9,7 @@
 #include "command_registry.h"
 #include "vnect/fitting/raw_baseline.h"
 #include "vnect/fitting/skeleton_tracker.h"
-#include "vnect/geometry/floor_frame.h"
+#include "vnect/geometry/camera_floor.h"
 #include "vnect/io/atomic_output_file.h"
 #include "vnect/io/bvh_writer.h"
 #include "vnect/io/observation_jsonl.h"
@@ -58,7 +58,8 @@ int RunFit(int argc, char** argv) {
   std::string lower_body = fitting::LowerBodyPoseName(fitting::PosePriorOptions().lower_body);
   app.add_option("--observations", observations_path, "observation JSON Lines file")->required();
   auto* camera_option =
-      app.add_option("--camera", camera_path, "OpenCV calibration YAML (camera_matrix, image size)");
+      app.add_option("--camera", camera_path,
+                     "OpenCV calibration YAML (camera_matrix, image size; optional floor)");
   auto* fov_option = app.add_option("--fov-deg", fov_deg, "vertical field of view when there is no "
                                                           "calibration (degrees)");
   auto* size_option = app.add_option("--image-size", image_size_text,
@@ -101,12 +102,9 @@ int RunFit(int argc, char** argv) {
   }
 
   // Everything is read and checked before any output is created.
-  std::optional<GroundPlane> given_floor;
-  if (camera_height_mm.has_value()) {
-    auto floor = ToePlaneFromCameraPose(*camera_height_mm, *camera_pitch_deg);
-    if (!floor.ok()) return Fail(floor.status().WithContext("--camera-height-mm/--camera-pitch-deg"));
-    given_floor = *floor;
-  }
+  const StatusOr<std::optional<GroundPlane>> given_floor =
+      GivenToePlane(camera_path, camera_height_mm, camera_pitch_deg);
+  if (!given_floor.ok()) return Fail(given_floor.status());
   StatusOr<std::vector<Observation>> observations = ReadObservations(observations_path);
   if (!observations.ok()) return Fail(observations.status());
   if (observations->empty()) {
@@ -151,7 +149,7 @@ int RunFit(int argc, char** argv) {
     options.person_height_mm = person_height_mm;
     options.calibration_keeps_observed_scale = height_option->count() == 0;
     options.grounding.enabled = !no_grounding;
-    options.grounding.given_floor = given_floor;
+    options.grounding.given_floor = *given_floor;
     options.pose_prior.lower_body = *lower_body_pose;
     auto tracker = SkeletonTracker::Create(options);
     if (!tracker.ok()) return Fail(tracker.status());

@@ -81,7 +81,8 @@ int RunRun(int argc, char** argv) {
   app.add_option("--threads", options.regressor.num_threads, "inference threads")
       ->capture_default_str();
   auto* camera = app.add_option("--camera", options.camera_path,
-                                "OpenCV calibration YAML/XML (camera_matrix, image size)");
+                                "OpenCV calibration YAML/XML (camera_matrix, image size; "
+                                "optional floor: a known floor)");
   app.add_option("--fov-deg", options.vertical_fov_deg,
                  "vertical field of view when there is no --camera (paper §4.2: 54)")
       ->capture_default_str()

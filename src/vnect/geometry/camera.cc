@@ -7,6 +7,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "vnect/geometry/camera_file.h"
+
 namespace vnect {
 
 PinholeCamera::PinholeCamera(double fx, double fy, double cx, double cy, int width, int height)
@@ -49,20 +51,25 @@ Status ReadPositiveInt(const cv::FileNode& node, const std::string& path, const 
 
 }  // namespace
 
-StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
+Status OpenCameraFile(const std::string& path, cv::FileStorage* fs) {
   if (!std::filesystem::is_regular_file(path)) {
     return NotFoundError("camera file '" + path + "' does not exist or is not a file");
   }
-  cv::FileStorage fs;
   // cv::FileStorage throws cv::Exception on malformed files; this is the one place we translate an
   // exception from a third-party API into a Status.
   try {
-    if (!fs.open(path, cv::FileStorage::READ)) {
+    if (!fs->open(path, cv::FileStorage::READ)) {
       return DataLossError("camera file '" + path + "' could not be parsed by cv::FileStorage");
     }
   } catch (const cv::Exception& e) {
     return DataLossError("camera file '" + path + "' is malformed: " + e.what());
   }
+  return OkStatus();
+}
+
+StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
+  cv::FileStorage fs;
+  VNECT_RETURN_IF_ERROR(OpenCameraFile(path, &fs));
 
   cv::Mat k;
   cv::FileNode k_node = fs["camera_matrix"];

@@ -45,14 +45,20 @@ StatusOr<GroundPlane> GroundFromCameraPose(double camera_height_mm, double pitch
 }
 
 StatusOr<GroundPlane> ToePlaneFromCameraPose(double camera_height_mm, double pitch_deg) {
-  VNECT_ASSIGN_OR_RETURN(GroundPlane floor, GroundFromCameraPose(camera_height_mm, pitch_deg));
-  if (!(camera_height_mm > kToeJointHeightMm)) {
+  VNECT_ASSIGN_OR_RETURN(const GroundPlane floor, GroundFromCameraPose(camera_height_mm, pitch_deg));
+  return ToePlaneFromFloor(floor);
+}
+
+StatusOr<GroundPlane> ToePlaneFromFloor(const GroundPlane& floor) {
+  // The camera centre is the origin: its height above the floor is the offset.
+  if (!(floor.offset_mm > kToeJointHeightMm)) {
     return InvalidArgumentError("camera height must be above a standing person's toes (" +
                                 std::to_string(kToeJointHeightMm) + " mm), got " +
-                                std::to_string(camera_height_mm));
+                                std::to_string(floor.offset_mm));
   }
-  floor.offset_mm -= kToeJointHeightMm;
-  return floor;
+  GroundPlane toe_plane = floor;
+  toe_plane.offset_mm -= kToeJointHeightMm;
+  return toe_plane;
 }
 
 StatusOr<GroundPlane> MakeGroundPlane(const Eigen::Vector3d& normal, double offset_mm) {
@@ -66,6 +72,10 @@ StatusOr<GroundPlane> MakeGroundPlane(const Eigen::Vector3d& normal, double offs
   if (floor.normal.y() > 0.0) {  // Pointing down (towards the camera's +y): turn it up.
     floor.normal = -floor.normal;
     floor.offset_mm = -floor.offset_mm;
+  }
+  if (std::abs(floor.normal.x()) > std::cos(8.0 * M_PI / 180.0)) {
+    return InvalidArgumentError("a floor normal along the camera's x axis (a camera on its side) "
+                                "is not supported");
   }
   return floor;
 }

@@ -25,6 +25,10 @@ inline constexpr double kToeJointHeightMm = 25.0;
 // < 100 m, and above the toe joints), pitched down by `pitch_deg` (in (−90, 90)), not rolled.
 StatusOr<GroundPlane> ToePlaneFromCameraPose(double camera_height_mm, double pitch_deg);
 
+// The toe-joint plane (core/ground.h) over a real `floor` (camera space): the floor raised by
+// kToeJointHeightMm. Fails when the camera (the origin) is not above a standing person's toes.
+StatusOr<GroundPlane> ToePlaneFromFloor(const GroundPlane& floor);
+
 // The floor seen by a camera `camera_height_mm` above it (> 0, < 100 m), pitched down by
 // `pitch_deg` (in (−90, 90); positive: looking down) and not rolled, in camera space. The plane is
 // where the floor is: callers that want the toe-joint plane (core/ground.h) raise it.
@@ -32,7 +36,8 @@ StatusOr<GroundPlane> GroundFromCameraPose(double camera_height_mm, double pitch
 
 // A plane from any normal and offset (normalised; the normal turned to point up, i.e. towards the
 // camera's −y half-space, with the offset negated with it). Fails for a non-finite or near-zero
-// normal or a non-finite offset: such a "floor" is not a plane.
+// normal or a non-finite offset: such a "floor" is not a plane; and for a normal within 8° of the
+// camera's x axis (a camera rolled onto its side), which leaves the floor frame's X undefined.
 StatusOr<GroundPlane> MakeGroundPlane(const Eigen::Vector3d& normal, double offset_mm);
 
 }  // namespace vnect

@@ -49,6 +49,12 @@ TEST(FloorFrame, RejectsImpossibleCameraPosesAndDegeneratePlanes) {
   EXPECT_FALSE(GroundFromCameraPose(1500.0, std::nan("")).ok());
   EXPECT_FALSE(MakeGroundPlane(Eigen::Vector3d::Zero(), 100.0).ok());
   EXPECT_FALSE(MakeGroundPlane(Eigen::Vector3d(0, std::nan(""), 0), 100.0).ok());
+  // A normal along the camera's x axis leaves the floor frame's X undefined.
+  EXPECT_FALSE(MakeGroundPlane(Eigen::Vector3d(1, 0.05, 0), 100.0).ok());
+  // The toe plane needs the camera above the toes.
+  EXPECT_FALSE(ToePlaneFromFloor(MakeGroundPlane(Eigen::Vector3d(0, -1, 0), 20.0).value()).ok());
+  EXPECT_NEAR(ToePlaneFromFloor(MakeGroundPlane(Eigen::Vector3d(0, -1, 0), 1500.0).value())
+                  ->offset_mm, 1500.0 - kToeJointHeightMm, 1e-12);
   // A downward normal is turned up, with its offset: the same plane.
   const GroundPlane up = MakeGroundPlane(Eigen::Vector3d(0, 2, 0), -3000.0).value();
   EXPECT_TRUE(up.normal.isApprox(-Eigen::Vector3d::UnitY()));

@@ -91,6 +91,23 @@ TEST(VnectRun, BadOptions) {
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --smoothing heavy"), "'responsive'");
 }
 
+// A camera file whose floor is not a plane: an error naming it before the video is read or any
+// output created (geometry/camera_floor.h).
+TEST(VnectRun, CameraFileWithAFloorThatIsNotAPlane) {
+  fs::path dir = TempDir("bad_floor");
+  const std::string camera = (dir / "camera.yaml").string();
+  std::ofstream(camera) << "%YAML:1.0\nimage_width: 1280\nimage_height: 720\n"
+                           "camera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n"
+                           "  data: [700, 0, 639.5, 0, 700, 359.5, 0, 0, 1]\n"
+                           "floor:\n  normal: [0, 0, 0]\n  offset_mm: 1500\n";
+  const std::string json = (dir / "poses.jsonl").string();
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --camera " + camera + " --json " + json),
+                        "field 'floor'");
+  EXPECT_FALSE(fs::exists(json));
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --vmc 39539 --vmc-frame sideways"),
+                        "--vmc-frame");
+}
+
 TEST(VnectRun, WritesEveryOutputForAShortRun) {
   fs::path dir = TempDir("good");
   CommandResult result =

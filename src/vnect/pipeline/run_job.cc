@@ -5,6 +5,7 @@
 
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera.h"
+#include "vnect/geometry/camera_floor.h"
 #include "vnect/geometry/floor_frame.h"
 #include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/pipeline/skeleton_tracker_back_end.h"
@@ -37,6 +38,10 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   std::unique_ptr<RunJob> job(new RunJob());
   job->options_ = options;
+  // A floor that is not a plane fails here, before the video is opened.
+  VNECT_ASSIGN_OR_RETURN(const std::optional<GroundPlane> given_floor,
+                         GivenToePlane(options.camera_path, options.camera_height_mm,
+                                       options.camera_pitch_deg));
 
   // Cheap checks first: the input, the camera file, the outputs; then the networks.
   VNECT_ASSIGN_OR_RETURN(job->source_, OpenFrameSource(options.input, options.source));
@@ -66,10 +71,7 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   tracker_options.camera = camera;
   tracker_options.person_height_mm = options.person_height_mm;
   tracker_options.calibration_frames = options.calibration_frames;
-  if (options.camera_height_mm.has_value()) {
-    VNECT_ASSIGN_OR_RETURN(tracker_options.grounding.given_floor,
-                           ToePlaneFromCameraPose(*options.camera_height_mm, *options.camera_pitch_deg));
-  }
+  tracker_options.grounding.given_floor = given_floor;
   tracker_options.pose_prior = options.pose_prior;
   VNECT_ASSIGN_OR_RETURN(const RegressorSpec spec, ParseRegressorSpec(options.model));
   if (spec.kind == RegressorSpec::Kind::kBlazePose) {

@@ -24,7 +24,8 @@ struct RunJobOptions {
   // The pose network: lite | full | heavy | vnect:DESC.json (regressor_factory.h).
   std::string model = "full";
   RegressorFactoryOptions regressor;
-  // OpenCV calibration file; empty = a pinhole camera with `vertical_fov_deg`.
+  // OpenCV calibration file; empty = a pinhole camera with `vertical_fov_deg`. Its optional
+  // `floor` node is a given floor (geometry/camera_floor.h).
   std::string camera_path;
   // Vertical field of view when the calibration is unknown, deg (paper §4.2: 54).
   double vertical_fov_deg = 54.0;
