@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
 # CI test: the BVH that `vnect run` writes for the shared video imports into three.js's BVHLoader
-# (tools/js/check_bvh.mjs: no console error, 21 joints, one frame per video frame).
+# (tools/js/check_bvh.mjs: no console error, 21 joints, one frame per video frame), and, played by
+# three.js's AnimationMixer, stands on the grid (tools/js/check_bvh_floor.mjs): the lowest foot
+# joint within 3 cm of y = 0 in at least MIN_ON_FLOOR of the frames. That share is what `vnect run`
+# achieves today with the floor estimated and feet not locked (73.6 % on 2026-12-17, the first 59
+# frames before the floor is known included), not issue 13's 95 % (docs/fitting.md, "Grounding":
+# why, and what foot locking would give).
 # Usage: run_bvh_threejs_test.sh VNECT_BINARY DATA_DIR TOOLS_JS_DIR. Exit 77 (skipped) without
 # node or tools/js/node_modules.
 set -euo pipefail
@@ -18,3 +23,5 @@ trap 'rm -rf "$WORK"' EXIT
   --bvh "$WORK/run.bvh"
 frames=$(grep -c . "$WORK/poses.jsonl")
 node "$JS/check_bvh.mjs" "$WORK/run.bvh" 21 "$frames"
+MIN_ON_FLOOR=0.70
+node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
