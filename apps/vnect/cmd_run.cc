@@ -81,7 +81,8 @@ int RunRun(int argc, char** argv) {
   app.add_option("--threads", options.regressor.num_threads, "inference threads")
       ->capture_default_str();
   auto* camera = app.add_option("--camera", options.camera_path,
-                                "OpenCV calibration YAML/XML (camera_matrix, image size)");
+                                "OpenCV calibration YAML/XML (camera_matrix, image size; "
+                                "optional floor: a known floor)");
   app.add_option("--fov-deg", options.vertical_fov_deg,
                  "vertical field of view when there is no --camera (paper §4.2: 54)")
       ->capture_default_str()
@@ -115,6 +116,12 @@ int RunRun(int argc, char** argv) {
   app.add_option("--vmc", vmc_address,
                  "stream to a VMC receiver (VSeeFace, VMagicMirror, EVMC4U...) at [HOST:]PORT, "
                  "e.g. 39539 or 127.0.0.1:39539");
+  std::string vmc_frame = "world";
+  app.add_option("--vmc-frame", vmc_frame,
+                 "world: VMC's root stands on the estimated floor once it is known (Y up); camera: "
+                 "in the camera's frame")
+      ->check(CLI::IsMember({"world", "camera"}))
+      ->capture_default_str();
   int websocket_port = -1;
   app.add_option("--websocket", websocket_port,
                  "serve pose lines to WebSocket clients on this port (tools/web/viewer.html)");
@@ -146,6 +153,7 @@ int RunRun(int argc, char** argv) {
   }
 
   options.outputs.bvh_floor_frame = bvh_frame == "world";
+  options.outputs.vmc_floor_frame = vmc_frame == "world";
   auto parsed_smoothing = ParseSmoothing(smoothing);
   if (!parsed_smoothing.ok()) {
     std::fprintf(stderr, "vnect run: %s\n", parsed_smoothing.status().ToString().c_str());

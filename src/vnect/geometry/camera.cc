@@ -9,6 +9,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "vnect/geometry/camera_file.h"
+
 namespace vnect {
 
 PinholeCamera::PinholeCamera(double fx, double fy, double cx, double cy, int width, int height)
@@ -145,21 +147,30 @@ StatusOr<PinholeCamera> ReadCalibration(const cv::FileStorage& fs, const std::st
 
 }  // namespace
 
-StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
+// cv::FileStorage throws cv::Exception on malformed files, and its nodes on access of the wrong
+// kind (a key looked up in a list); its YAML parser also lets std::length_error out of some
+// (found by camera_yaml_fuzzer). These two functions are the one place we translate exceptions
+// from a third-party API into a Status.
+Status OpenCameraFile(const std::string& path, cv::FileStorage* fs) {
   if (!std::filesystem::is_regular_file(path)) {
     return NotFoundError("camera file '" + path + "' does not exist or is not a file");
   }
-  // cv::FileStorage throws cv::Exception on malformed files, and its nodes on access of the wrong
-  // kind (a key looked up in a list); its YAML parser also lets std::length_error out of some
-  // (found by camera_yaml_fuzzer). This is the one place we translate exceptions from a
-  // third-party API into a Status.
   try {
-    cv::FileStorage fs;
-    if (!fs.open(path, cv::FileStorage::READ)) {
+    if (!fs->open(path, cv::FileStorage::READ)) {
       return DataLossError("camera file '" + path + "' could not be parsed by cv::FileStorage");
     }
-    return ReadCalibration(fs, path);
   } catch (const std::exception& e) {  // cv::Exception is one.
+    return DataLossError("camera file '" + path + "' is malformed: " + e.what());
+  }
+  return OkStatus();
+}
+
+StatusOr<PinholeCamera> PinholeCamera::FromOpenCvYaml(const std::string& path) {
+  cv::FileStorage fs;
+  VNECT_RETURN_IF_ERROR(OpenCameraFile(path, &fs));
+  try {
+    return ReadCalibration(fs, path);
+  } catch (const std::exception& e) {
     return DataLossError("camera file '" + path + "' is malformed: " + e.what());
   }
 }
