@@ -45,8 +45,8 @@ const fraction = onFloor / times.length;
 const sorted = [...lowest].sort((a, b) => a - b);
 const at = q => sorted[Math.round(q * (sorted.length - 1))].toFixed(1);
 console.log(`${file}: lowest foot joint within ${toleranceCm} cm of the grid in ${onFloor} of ` +
-            `${times.length} frames (${(100 * fraction).toFixed(1)} %); its height p5 ${at(0.05)}, ` +
-            `median ${at(0.5)}, p95 ${at(0.95)} cm`);
+            `${times.length} frames (${(100 * fraction).toFixed(1)} %); ` +
+            `its height p5 ${at(0.05)}, median ${at(0.5)}, p95 ${at(0.95)} cm`);
 if (fraction < minFraction) {
   console.log(`FAIL: expected at least ${(100 * minFraction).toFixed(1)} %`);
   process.exit(1);

@@ -88,11 +88,14 @@ StatusOr<std::optional<GroundPlane>> GivenToePlane(const std::string& camera_pat
   }
   if (camera_height_mm.has_value()) {
     if (file_floor.has_value()) {
-      return InvalidArgumentError("--camera-height-mm/--camera-pitch-deg and the floor of --camera '" +
-                                  camera_path + "' both give the floor; give one");
+      return InvalidArgumentError(
+          "--camera-height-mm/--camera-pitch-deg and the floor of --camera '" + camera_path +
+          "' both give the floor; give one");
     }
     StatusOr<GroundPlane> toe_plane = ToePlaneFromCameraPose(*camera_height_mm, *camera_pitch_deg);
-    if (!toe_plane.ok()) return toe_plane.status().WithContext("--camera-height-mm/--camera-pitch-deg");
+    if (!toe_plane.ok()) {
+      return toe_plane.status().WithContext("--camera-height-mm/--camera-pitch-deg");
+    }
     return std::optional<GroundPlane>(*toe_plane);
   }
   if (!file_floor.has_value()) return std::optional<GroundPlane>();

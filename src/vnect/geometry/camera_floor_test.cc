@@ -87,8 +87,9 @@ TEST(ReadCameraFileFloor, AFloorThatIsNotAPlaneIsAnErrorNamingTheFileAndField) {
     const auto floor = ReadCameraFileFloor(path);
     EXPECT_FALSE(floor.ok()) << name;
     if (!floor.ok()) {
-      EXPECT_NE(floor.status().message().find(path), std::string::npos) << floor.status().ToString();
-      EXPECT_NE(floor.status().message().find("floor"), std::string::npos) << floor.status().ToString();
+      const std::string& message = floor.status().message();
+      EXPECT_NE(message.find(path), std::string::npos) << message;
+      EXPECT_NE(message.find("floor"), std::string::npos) << message;
     }
     EXPECT_FALSE(GivenToePlane(path, std::nullopt, std::nullopt).ok()) << name;
     std::filesystem::remove(path);

@@ -45,7 +45,8 @@ StatusOr<GroundPlane> GroundFromCameraPose(double camera_height_mm, double pitch
 }
 
 StatusOr<GroundPlane> ToePlaneFromCameraPose(double camera_height_mm, double pitch_deg) {
-  VNECT_ASSIGN_OR_RETURN(const GroundPlane floor, GroundFromCameraPose(camera_height_mm, pitch_deg));
+  VNECT_ASSIGN_OR_RETURN(const GroundPlane floor,
+                         GroundFromCameraPose(camera_height_mm, pitch_deg));
   return ToePlaneFromFloor(floor);
 }
 

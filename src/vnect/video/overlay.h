@@ -33,7 +33,8 @@ struct OverlayOptions {
 // bones are drawn red, left-side blue, the spine green. Once the floor is known (the pose has a
 // world_from_camera) and with `camera`: the floor grid (kFloorGridColour) on the real floor, a
 // standing toe joint's height (floor_frame.h, kToeJointHeightMm) under the toe-joint plane, fixed
-// in the floor frame, around the person; and a ring (kPlantedFootColour) on each planted foot point.
+// in the floor frame, around the person; and a ring (kPlantedFootColour) on each planted foot
+// point.
 inline const cv::Scalar kFloorGridColour(60, 200, 120);   // BGR: green-teal.
 inline const cv::Scalar kPlantedFootColour(0, 230, 255);  // BGR: yellow.
 
