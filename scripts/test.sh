@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test, installing and building first where that is not done yet (scripts/setup.sh,
-# which skips in seconds what is already done). Arguments go to ctest, e.g. -R io_test.
+# which skips in seconds what is already done). Arguments go to ctest, e.g. -R BvhReader.
 # Usage: bash scripts/test.sh [ctest arguments]      (env: BUILD_DIR=build, JOBS=2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
