@@ -13,15 +13,23 @@
 namespace vnect::testing {
 
 // A folder of this fuzzer process's own under the system's temporary directory (libFuzzer's
-// -fork/-jobs modes run several processes, which must not overwrite each other's inputs).
+// -fork/-jobs modes run several processes, which must not overwrite each other's inputs). It is
+// removed when the process exits normally; after a crash it stays, with the input that crashed.
 inline const std::filesystem::path& FuzzDir() {
-  static const std::filesystem::path dir = [] {
-    std::filesystem::path d =
-        std::filesystem::temp_directory_path() / ("vnect_fuzz_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Folder {
+    Folder()
+        : path(std::filesystem::temp_directory_path() /
+               ("vnect_fuzz_" + std::to_string(::getpid()))) {
+      std::filesystem::create_directories(path);
+    }
+    ~Folder() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+    std::filesystem::path path;
+  };
+  static const Folder folder;
+  return folder.path;
 }
 
 // Writes one fuzz input to FuzzDir()/file_name and returns the file's path.
