@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -31,6 +32,12 @@ struct SkeletonPose {
   // skeleton (identity everywhere = rest pose); index = joint id. The root's entry is its rotation
   // in camera space.
   std::array<Eigen::Quaterniond, kNumJoints> joint_rotations{};
+  // The joints a skeleton's topology has beyond the body's 21 (ids 21.., e.g. the fingers of
+  // skeleton/hand_topology.h), in id order: P^G and θ as above (index i is joint 21 + i). Empty for
+  // the body topology. The body keeps its fixed-size fields: they are what the body network
+  // emits, what every sink writes and what the filters and the grounding work on.
+  std::vector<Eigen::Vector3d> extra_joints_3d_global_mm;
+  std::vector<Eigen::Quaterniond> extra_joint_rotations;
   FitStats fit;
   // How much each fitted joint is observed, in [0, 1] (index = joint id): 1 where the network sees
   // it and the fit follows the network, 0 where a prior holds it (fitting/pose_prior.h). Set by

@@ -23,7 +23,7 @@ std::vector<Joints3D> RandomPoses(const Skeleton& skeleton, int frames) {
       const Eigen::Vector3d axis_angle(normal(rng), normal(rng), normal(rng));
       r = Eigen::AngleAxisd(axis_angle.norm(), axis_angle.normalized()).toRotationMatrix();
     }
-    poses.push_back(ForwardKinematics(skeleton, rotations, Eigen::Vector3d::Zero()));
+    poses.push_back(BodyJoints(ForwardKinematics(skeleton, rotations, Eigen::Vector3d::Zero())));
   }
   return poses;
 }

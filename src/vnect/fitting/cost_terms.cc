@@ -7,12 +7,17 @@ namespace vnect::fitting {
 
 namespace {
 
-using RowJacobian = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kNumPoseParams, Eigen::RowMajor>>;
-
 // The smallest depth a joint may have for the projection to be evaluated, mm.
 constexpr double kMinDepthMm = 1.0;
 
 }  // namespace
+
+FitTarget::FitTarget(int num_joints)
+    : joints_3d_mm(num_joints, Eigen::Vector3d::Zero()),
+      joints_3d_weight(num_joints, 0.0),
+      keypoints_px(num_joints, Eigen::Vector2d::Zero()),
+      keypoints_weight(num_joints, 0.0),
+      prior(num_joints) {}
 
 bool IkCost::Evaluate(double const* const* parameters, double* residuals,
                       double** jacobians) const {
@@ -23,7 +28,7 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals,
   Eigen::Map<Eigen::Vector3d> r(residuals);
   r = s * ((p - root) - target_->joints_3d_mm[joint_]);
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], 3, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     jac = s * model_->Jacobian(x).middleRows<3>(3 * joint_);
     jac.leftCols<3>().setZero();  // d(p_j − d)/dd = I − I.
   }
@@ -40,7 +45,7 @@ bool ProjectionCost::Evaluate(double const* const* parameters, double* residuals
     // fail the whole solve (before, a close-up's unseen legs stopped every fit at its start).
     r.setZero();
     if (jacobians != nullptr && jacobians[0] != nullptr) {
-      RowJacobian(jacobians[0], 2, kNumPoseParams).setZero();
+      Jacobian(jacobians[0]).setZero();
     }
     return true;
   }
@@ -48,7 +53,7 @@ bool ProjectionCost::Evaluate(double const* const* parameters, double* residuals
   if (!(p.z() >= kMinDepthMm)) return false;
   r = s * (camera_->Project<double>(p) - target_->keypoints_px[joint_]);
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], 2, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     jac = s * camera_->ProjectJacobian(p) * model_->Jacobian(x).middleRows<3>(3 * joint_);
   }
   return true;
@@ -59,22 +64,24 @@ bool SmoothnessCost::Evaluate(double const* const* parameters, double* residuals
   const double* x = parameters[0];
   const bool active = temporal_->has_before_previous;
   const double s = active ? std::sqrt(weight_) : 0.0;
-  const Joints3D& p = model_->Positions(x);
+  const JointPositions& p = model_->Positions(x);
   const double rho = temporal_->dt_ratio;
   // Root-relative positions: the root's own motion is left to the tracker's RootFilter.
-  const Eigen::Vector3d root = p[kRootJoint];
-  const Eigen::Vector3d& previous_root = temporal_->previous_mm[kRootJoint];
-  const Eigen::Vector3d& before_previous_root = temporal_->before_previous_mm[kRootJoint];
-  for (int j = 0; j < kNumJoints; ++j) {
+  const int root_joint = model_->skeleton().topology().root();
+  const Eigen::Vector3d root = p[root_joint];
+  for (int j = 0; j < model_->num_joints(); ++j) {
     const Eigen::Vector3d relative = p[j] - root;
-    const Eigen::Vector3d previous = temporal_->previous_mm[j] - previous_root;
-    const Eigen::Vector3d before_previous = temporal_->before_previous_mm[j] - before_previous_root;
-    const Eigen::Vector3d predicted =
-        active ? Eigen::Vector3d(previous + rho * (previous - before_previous)) : relative;
+    Eigen::Vector3d predicted = relative;
+    if (active) {
+      const Eigen::Vector3d previous = temporal_->previous_mm[j] - temporal_->previous_mm[root_joint];
+      const Eigen::Vector3d before_previous =
+          temporal_->before_previous_mm[j] - temporal_->before_previous_mm[root_joint];
+      predicted = previous + rho * (previous - before_previous);
+    }
     Eigen::Map<Eigen::Vector3d>(residuals + 3 * j) = s * (relative - predicted);
   }
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], 3 * kNumJoints, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     if (active) {
       jac = s * model_->Jacobian(x);
       jac.leftCols<3>().setZero();  // d(P^G_j − d)/dd = 0.
@@ -90,15 +97,15 @@ bool DepthCost::Evaluate(double const* const* parameters, double* residuals,
   const double* x = parameters[0];
   const bool active = temporal_->has_previous;
   const double s = active ? std::sqrt(weight_) / temporal_->dt_ratio : 0.0;
-  const Joints3D& p = model_->Positions(x);
-  for (int j = 0; j < kNumJoints; ++j) {
+  const JointPositions& p = model_->Positions(x);
+  for (int j = 0; j < model_->num_joints(); ++j) {
     residuals[j] = active ? s * (p[j].z() - temporal_->previous_mm[j].z()) : 0.0;
   }
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], kNumJoints, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     if (active) {
       const PoseJacobian& dp = model_->Jacobian(x);
-      for (int j = 0; j < kNumJoints; ++j) jac.row(j) = s * dp.row(3 * j + 2);
+      for (int j = 0; j < model_->num_joints(); ++j) jac.row(j) = s * dp.row(3 * j + 2);
     } else {
       jac.setZero();
     }
@@ -109,11 +116,11 @@ bool DepthCost::Evaluate(double const* const* parameters, double* residuals,
 bool RotationPriorCost::Evaluate(double const* const* parameters, double* residuals,
                                  double** jacobians) const {
   const double s = std::sqrt(weight_);
-  for (int i = 0; i < 3 * kNumRotatedJoints; ++i) residuals[i] = s * parameters[0][3 + i];
+  for (int i = 0; i < num_residuals(); ++i) residuals[i] = s * parameters[0][3 + i];
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], 3 * kNumRotatedJoints, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     jac.setZero();
-    jac.rightCols<3 * kNumRotatedJoints>().diagonal().setConstant(s);
+    jac.rightCols(num_residuals()).diagonal().setConstant(s);
   }
   return true;
 }

@@ -1,28 +1,33 @@
 #pragma once
 
-#include <array>
+#include <vector>
 
-#include <ceres/sized_cost_function.h>
 #include <Eigen/Core>
 
 #include "vnect/core/joints.h"
-#include "vnect/core/observation.h"
+#include "vnect/fitting/pose_cost_function.h"
 #include "vnect/fitting/pose_model.h"
 #include "vnect/fitting/pose_prior.h"
 #include "vnect/geometry/camera.h"
 
 namespace vnect::fitting {
 
-// The per-frame measurements the energy of paper §4.2 compares P^G(θ, d) with.
+// The per-frame measurements the energy of paper §4.2 compares P^G(θ, d) with, one entry per joint
+// of the skeleton's topology (index = joint id: the body's 21 first, e.g. the fingers after them).
+// A joint that nothing measures has weight 0.
 struct FitTarget {
+  // All zero, weights 0, for a topology of `num_joints` joints.
+  explicit FitTarget(int num_joints = kNumJoints);
+  int num_joints() const { return static_cast<int>(joints_3d_mm.size()); }
+
   // Retargeted P^L_t: root-relative, camera-aligned axes, mm.
-  Joints3D joints_3d_mm{};
+  JointPositions joints_3d_mm;
   // Per-joint weight of the 3D term (the joint's confidence; 0 drops the joint).
-  std::array<double, kNumJoints> joints_3d_weight{};
+  std::vector<double> joints_3d_weight;
   // K_t with lens distortion removed, pixels.
-  std::array<Eigen::Vector2d, kNumJoints> keypoints_px{};
+  std::vector<Eigen::Vector2d> keypoints_px;
   // Per-joint weight of the 2D term (the keypoint's confidence; 0 drops the joint).
-  std::array<double, kNumJoints> keypoints_weight{};
+  std::vector<double> keypoints_weight;
   // What holds the rotations the data above do not observe (pose_prior.h); weight 0: nothing.
   PosePriorTarget prior;
 };
@@ -31,23 +36,24 @@ struct FitTarget {
 struct TemporalTarget {
   bool has_previous = false;         // P^G_{t−1} is known.
   bool has_before_previous = false;  // P^G_{t−2} is known (implies has_previous).
-  Joints3D previous_mm{};            // P^G_{t−1}, camera space.
-  Joints3D before_previous_mm{};     // P^G_{t−2}.
+  JointPositions previous_mm;        // P^G_{t−1}, camera space (set with has_previous).
+  JointPositions before_previous_mm; // P^G_{t−2} (set with has_before_previous).
   // Δt_t / Δt_{t−1}: 1 at a constant frame rate, 2 when one frame is missing.
   double dt_ratio = 1.0;
 };
 
 // Every term is a Ceres cost function of the one parameter block x (pose_model.h) with an analytic
-// Jacobian. Residuals are scaled by sqrt(weight · confidence), so that Ceres' cost 1/2 Σ r² is half
+// Jacobian, sized by the model's topology (pose_cost_function.h). Residuals are scaled by sqrt(weight · confidence), so that Ceres' cost 1/2 Σ r² is half
 // the paper's weighted energy. Weights can be changed between solves (set_weight); the targets are
 // read through pointers at every evaluation, so one Problem is reused for every frame.
 
 // One joint's share of E_IK = Σ_j c_j ‖(P^G_j − d) − P^L_j‖² (mm²). A residual block per joint, so
 // that a robust loss can act on each joint alone.
-class IkCost final : public ceres::SizedCostFunction<3, kNumPoseParams> {
+class IkCost final : public PoseCostFunction {
  public:
   IkCost(PoseModel* model, const FitTarget* target, int joint, double weight)
-      : model_(model), target_(target), joint_(joint), weight_(weight) {}
+      : PoseCostFunction(3, model->num_params()),
+        model_(model), target_(target), joint_(joint), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   void set_weight(double weight) { weight_ = weight; }
@@ -62,11 +68,12 @@ class IkCost final : public ceres::SizedCostFunction<3, kNumPoseParams> {
 // One joint's share of E_proj = Σ_j c_j ‖Π(P^G_j) − K_j‖² (px²), Π the pinhole projection. Fails
 // the evaluation (so Ceres shrinks its step) if a joint with weight > 0 would lie less than 1 mm
 // in front of the camera.
-class ProjectionCost final : public ceres::SizedCostFunction<2, kNumPoseParams> {
+class ProjectionCost final : public PoseCostFunction {
  public:
   ProjectionCost(PoseModel* model, const PinholeCamera* camera, const FitTarget* target, int joint,
                  double weight)
-      : model_(model), camera_(camera), target_(target), joint_(joint), weight_(weight) {}
+      : PoseCostFunction(2, model->num_params()),
+        model_(model), camera_(camera), target_(target), joint_(joint), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   void set_weight(double weight) { weight_ = weight; }
@@ -86,10 +93,11 @@ class ProjectionCost final : public ceres::SizedCostFunction<2, kNumPoseParams> 
 // prior is a barely damped second-order system that overshoots and trails a person who speeds up
 // towards the camera by up to a metre (docs/fitting.md), so the root's motion is smoothed by the
 // tracker's constant-velocity RootFilter instead, with a gain set by its measurement noise.
-class SmoothnessCost final : public ceres::SizedCostFunction<3 * kNumJoints, kNumPoseParams> {
+class SmoothnessCost final : public PoseCostFunction {
  public:
   SmoothnessCost(PoseModel* model, const TemporalTarget* temporal, double weight)
-      : model_(model), temporal_(temporal), weight_(weight) {}
+      : PoseCostFunction(3 * model->num_joints(), model->num_params()),
+        model_(model), temporal_(temporal), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   void set_weight(double weight) { weight_ = weight; }
@@ -102,10 +110,11 @@ class SmoothnessCost final : public ceres::SizedCostFunction<3 * kNumJoints, kNu
 
 // E_depth = Σ_j ‖(z_j,t − z_j,t−1) / ρ‖² (mm²): the z-velocity per frame interval. Zero until a
 // previous frame exists.
-class DepthCost final : public ceres::SizedCostFunction<kNumJoints, kNumPoseParams> {
+class DepthCost final : public PoseCostFunction {
  public:
   DepthCost(PoseModel* model, const TemporalTarget* temporal, double weight)
-      : model_(model), temporal_(temporal), weight_(weight) {}
+      : PoseCostFunction(model->num_joints(), model->num_params()),
+        model_(model), temporal_(temporal), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   void set_weight(double weight) { weight_ = weight; }
@@ -120,10 +129,10 @@ class DepthCost final : public ceres::SizedCostFunction<kNumJoints, kNumPosePara
 // rotation). Not in the paper: joint positions do not determine a bone's twist, and this small
 // prior pins those unobservable directions to the previous frame instead of letting them drift,
 // so joint angles (and BVH channels) stay continuous.
-class RotationPriorCost final
-    : public ceres::SizedCostFunction<3 * kNumRotatedJoints, kNumPoseParams> {
+class RotationPriorCost final : public PoseCostFunction {
  public:
-  explicit RotationPriorCost(double weight) : weight_(weight) {}
+  RotationPriorCost(const PoseModel& model, double weight)
+      : PoseCostFunction(3 * model.num_rotated_joints(), model.num_params()), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   void set_weight(double weight) { weight_ = weight; }

@@ -11,7 +11,7 @@
 namespace vnect::fitting::testing {
 
 // Ceres' cost (1/2 Σ r²) of a term of x alone at x.
-inline double TermCost(const ceres::CostFunction& term, const PoseParams& x) {
+inline double TermCost(const ceres::CostFunction& term, const Eigen::VectorXd& x) {
   std::vector<double> r(term.num_residuals());
   const double* parameters[] = {x.data()};
   EXPECT_TRUE(term.Evaluate(parameters, r.data(), nullptr));
@@ -22,7 +22,7 @@ inline double TermCost(const ceres::CostFunction& term, const PoseParams& x) {
 
 // The term's analytic Jacobian at x against Ceres' numeric one (Ridders' method, whose first steps
 // are 1 % of each parameter: probe a one-sided term away from its kink).
-inline void ExpectGradientsMatch(const ceres::CostFunction& term, const PoseParams& x,
+inline void ExpectGradientsMatch(const ceres::CostFunction& term, const Eigen::VectorXd& x,
                                  double relative_precision = 1e-5) {
   ceres::NumericDiffOptions numeric_options;
   numeric_options.relative_step_size = 1e-7;

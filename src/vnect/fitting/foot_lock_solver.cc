@@ -1,5 +1,6 @@
 #include "vnect/fitting/foot_lock_solver.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vnect::fitting {
@@ -33,10 +34,13 @@ ceres::Problem::Options ProblemOptions() {
 }  // namespace
 
 FootLockSolver::FootLockSolver(const Skeleton& skeleton, const FootLockSolverOptions& options)
-    : options_(options), model_(skeleton), problem_(ProblemOptions()) {
-  x_.setZero();
-  pose_target_.joints_3d_weight.fill(1.0);
-  for (int j = 0; j < kNumJoints; ++j) {
+    : options_(options),
+      model_(skeleton),
+      pose_target_(model_.num_joints()),
+      problem_(ProblemOptions()),
+      x_(Eigen::VectorXd::Zero(model_.num_params())) {
+  std::fill(pose_target_.joints_3d_weight.begin(), pose_target_.joints_3d_weight.end(), 1.0);
+  for (int j = 0; j < model_.num_joints(); ++j) {
     pose_costs_.push_back(std::make_unique<IkCost>(&model_, &pose_target_, j, options.pose_weight));
     problem_.AddResidualBlock(pose_costs_.back().get(), nullptr, x_.data());
   }
@@ -48,7 +52,7 @@ FootLockSolver::FootLockSolver(const Skeleton& skeleton, const FootLockSolverOpt
     problem_.AddResidualBlock(lock_costs_.back().get(), nullptr, x_.data());
     problem_.AddResidualBlock(floor_costs_.back().get(), nullptr, x_.data());
   }
-  root_cost_ = std::make_unique<RootPriorCost>(&target_.root_prior_mm, options.root_sigma_mm);
+  root_cost_ = std::make_unique<RootPriorCost>(model_, &target_.root_prior_mm, options.root_sigma_mm);
   problem_.AddResidualBlock(root_cost_.get(), nullptr, x_.data());
   solver_options_.minimizer_type = ceres::TRUST_REGION;
   solver_options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -60,8 +64,8 @@ FootLockSolver::FootLockSolver(const Skeleton& skeleton, const FootLockSolverOpt
 
 FootLockResult FootLockSolver::Solve(const FootLockTarget& target) {
   target_ = target;
-  const Joints3D filtered = ForwardKinematics(model_.skeleton(), target.rotations, target.root_mm);
-  for (int j = 0; j < kNumJoints; ++j) pose_target_.joints_3d_mm[j] = filtered[j] - target.root_mm;
+  const JointPositions filtered = ForwardKinematics(model_.skeleton(), target.rotations, target.root_mm);
+  for (int j = 0; j < model_.num_joints(); ++j) pose_target_.joints_3d_mm[j] = filtered[j] - target.root_mm;
   model_.SetReference(target.rotations);
   x_.setZero();
   x_.head<3>() = target.root_mm;

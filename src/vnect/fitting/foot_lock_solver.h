@@ -52,7 +52,7 @@ struct FootLockTarget {
 struct FootLockResult {
   JointRotations rotations;
   Eigen::Vector3d root_mm;
-  Joints3D joints_3d_global_mm;  // FK of the two above.
+  JointPositions joints_3d_global_mm;  // FK of the two above.
 };
 
 // The grounding solve after the filters (paper §4.2's energy has no ground; issue 13 adds it):
@@ -80,7 +80,7 @@ class FootLockSolver {
   std::unique_ptr<RootPriorCost> root_cost_;
   ceres::Problem problem_;
   ceres::Solver::Options solver_options_;
-  PoseParams x_;
+  Eigen::VectorXd x_;  // Sized once: the Problem holds its data pointer.
 };
 
 }  // namespace vnect::fitting

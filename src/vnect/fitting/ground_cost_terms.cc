@@ -3,11 +3,6 @@
 #include <cmath>
 
 namespace vnect::fitting {
-namespace {
-
-using RowJacobian = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kNumPoseParams, Eigen::RowMajor>>;
-
-}  // namespace
 
 bool FootLockCost::Evaluate(double const* const* parameters, double* residuals,
                             double** jacobians) const {
@@ -16,7 +11,7 @@ bool FootLockCost::Evaluate(double const* const* parameters, double* residuals,
   Eigen::Map<Eigen::Vector3d> r(residuals);
   r = s * (model_->Positions(x)[joint_] - *anchor_);
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian(jacobians[0], 3, kNumPoseParams) = s * model_->Jacobian(x).middleRows<3>(3 * joint_);
+    Jacobian(jacobians[0]) = s * model_->Jacobian(x).middleRows<3>(3 * joint_);
   }
   return true;
 }
@@ -29,7 +24,7 @@ bool FloorCost::Evaluate(double const* const* parameters, double* residuals,
   const bool active = depth_below_mm > 0.0;
   residuals[0] = active ? s * depth_below_mm : 0.0;
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], 1, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     if (active) {
       jac = -s * floor_->normal.transpose() * model_->Jacobian(x).middleRows<3>(3 * joint_);
     } else {
@@ -45,7 +40,7 @@ bool RootPriorCost::Evaluate(double const* const* parameters, double* residuals,
   Eigen::Map<Eigen::Vector3d> r(residuals);
   r = inverse_sigma_.cwiseProduct(root - *root_prior_mm_);
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], 3, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     jac.setZero();
     jac.leftCols<3>() = inverse_sigma_.asDiagonal();
   }

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <ceres/sized_cost_function.h>
 #include <Eigen/Core>
 
 #include "vnect/core/ground.h"
+#include "vnect/fitting/pose_cost_function.h"
 #include "vnect/fitting/pose_model.h"
 
 namespace vnect::fitting {
@@ -14,11 +14,12 @@ namespace vnect::fitting {
 
 // E_lock = w ‖p_j − a‖² (mm²): a planted foot point held at its anchor a, where it was planted.
 // `blend` in [0, 1] fades the term in and out (the weight is weight · blend).
-class FootLockCost final : public ceres::SizedCostFunction<3, kNumPoseParams> {
+class FootLockCost final : public PoseCostFunction {
  public:
   FootLockCost(PoseModel* model, int joint, const Eigen::Vector3d* anchor, const double* blend,
                double weight)
-      : model_(model), joint_(joint), anchor_(anchor), blend_(blend), weight_(weight) {}
+      : PoseCostFunction(3, model->num_params()),
+        model_(model), joint_(joint), anchor_(anchor), blend_(blend), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
@@ -34,11 +35,12 @@ class FootLockCost final : public ceres::SizedCostFunction<3, kNumPoseParams> {
 // keeps a foot point from sinking below the floor (h_min = 0 for toes; for ankles a fraction of
 // their standing height, as a foot can roll onto its toes but not through the floor). Zero,
 // with a zero Jacobian, above the wall, so it costs nothing while the foot is clear.
-class FloorCost final : public ceres::SizedCostFunction<1, kNumPoseParams> {
+class FloorCost final : public PoseCostFunction {
  public:
   FloorCost(PoseModel* model, int joint, const GroundPlane* floor, const double* min_height_mm,
             double weight)
-      : model_(model), joint_(joint), floor_(floor), min_height_mm_(min_height_mm), weight_(weight) {}
+      : PoseCostFunction(1, model->num_params()),
+        model_(model), joint_(joint), floor_(floor), min_height_mm_(min_height_mm), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
@@ -53,10 +55,12 @@ class FloorCost final : public ceres::SizedCostFunction<1, kNumPoseParams> {
 // E_root = Σ_axes ((d − d_prior)_axis / σ_axis)² (dimensionless, weight 1 per σ²): the root held
 // near the filtered root, firmly across the image (σ_xy) and loosely in depth (σ_z), which the
 // image constrains only through the person's size, so that planted feet can set the depth.
-class RootPriorCost final : public ceres::SizedCostFunction<3, kNumPoseParams> {
+class RootPriorCost final : public PoseCostFunction {
  public:
-  RootPriorCost(const Eigen::Vector3d* root_prior_mm, const Eigen::Vector3d& sigma_mm)
-      : root_prior_mm_(root_prior_mm), inverse_sigma_(sigma_mm.cwiseInverse()) {}
+  RootPriorCost(const PoseModel& model, const Eigen::Vector3d* root_prior_mm,
+                const Eigen::Vector3d& sigma_mm)
+      : PoseCostFunction(3, model.num_params()),
+        root_prior_mm_(root_prior_mm), inverse_sigma_(sigma_mm.cwiseInverse()) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 

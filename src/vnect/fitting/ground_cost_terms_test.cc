@@ -12,12 +12,12 @@ class GroundCostTermsTest : public ::testing::Test {
  protected:
   GroundCostTermsTest() : rng_(7), model_(Skeleton::Default().value()) {
     model_.SetReference(testing::RandomRotations(rng_, 1.0));
-    x_ = testing::RandomParams(rng_, 0.3);
+    x_ = testing::RandomParams(rng_, 0.3, model_);
   }
 
   std::mt19937 rng_;
   PoseModel model_;
-  PoseParams x_;
+  Eigen::VectorXd x_;
 };
 
 TEST_F(GroundCostTermsTest, FootLockPullsThePointToItsAnchorWithTheBlendedWeight) {
@@ -28,7 +28,7 @@ TEST_F(GroundCostTermsTest, FootLockPullsThePointToItsAnchorWithTheBlendedWeight
   anchor.y() += 4.0;
   EXPECT_NEAR(testing::TermCost(lock, x_), 0.5 * 100.0 * 0.5 * 16.0, 1e-9);
   // Unlike E_IK it is global: moving the root moves the foot away from its anchor.
-  PoseParams shifted = x_;
+  Eigen::VectorXd shifted = x_;
   shifted[2] += 10.0;
   EXPECT_GT(testing::TermCost(lock, shifted), testing::TermCost(lock, x_));
   testing::ExpectGradientsMatch(lock, x_);
@@ -61,7 +61,7 @@ TEST_F(GroundCostTermsTest, FloorIsAOneSidedWall) {
 
 TEST_F(GroundCostTermsTest, RootPriorWeighsEachAxisByItsSigma) {
   Eigen::Vector3d prior = x_.head<3>();
-  RootPriorCost root(&prior, Eigen::Vector3d(2.0, 2.0, 50.0));
+  RootPriorCost root(model_, &prior, Eigen::Vector3d(2.0, 2.0, 50.0));
   EXPECT_NEAR(testing::TermCost(root, x_), 0.0, 1e-12);
   prior += Eigen::Vector3d(2.0, 0.0, 100.0);  // 1 σ across, 2 σ in depth.
   EXPECT_NEAR(testing::TermCost(root, x_), 0.5 * (1.0 + 4.0), 1e-9);

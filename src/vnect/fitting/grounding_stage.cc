@@ -97,7 +97,7 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   GroundedPose out;
   out.rotations = rotations;
   out.root_mm = root_mm;
-  out.joints_3d_global_mm = ForwardKinematics(skeleton_, rotations, root_mm);
+  out.joints_3d_global_mm = BodyJoints(ForwardKinematics(skeleton_, rotations, root_mm));
   const Joints3D filtered = out.joints_3d_global_mm;  // A copy: the solve replaces out's.
   if (!world_origin_in_cam_.has_value()) world_origin_in_cam_ = root_mm;
   const double dt_s = has_previous_ ? (timestamp_us - previous_us_) * 1e-6 : 0.0;
@@ -188,7 +188,7 @@ void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor
   const FootLockResult result = solver_->Solve(target);
   out->rotations = result.rotations;
   out->root_mm = result.root_mm;
-  out->joints_3d_global_mm = result.joints_3d_global_mm;
+  out->joints_3d_global_mm = BodyJoints(result.joints_3d_global_mm);
   root_correction_mm_ = result.root_mm - root_mm;
   last_published_ = out->joints_3d_global_mm;
 }

@@ -15,7 +15,7 @@ constexpr int64_t kFrameUs = 33'333;
 class GroundingStageTest : public ::testing::Test {
  protected:
   GroundingStageTest() : skeleton_(Skeleton::Default(1700).value()), rng_(11) {
-    const Joints3D rest = ForwardKinematics(skeleton_, IdentityRotations(), kRoot);
+    const JointPositions rest = ForwardKinematics(skeleton_, IdentityRotations(), kRoot);
     floor_ = GroundPlane{-Eigen::Vector3d::UnitY(), rest[kRightToe].y()};
   }
   Eigen::Vector3d NoisyRoot(double lift_mm) {

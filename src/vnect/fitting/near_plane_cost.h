@@ -1,8 +1,6 @@
 #pragma once
 
-#include <ceres/sized_cost_function.h>
-
-#include "vnect/core/joints.h"
+#include "vnect/fitting/pose_cost_function.h"
 #include "vnect/fitting/pose_model.h"
 
 namespace vnect::fitting {
@@ -17,10 +15,11 @@ inline constexpr double kNearPlaneMm = 100.0;
 // put a raised hand further forward than the head is from the lens). Zero, with a zero Jacobian,
 // wherever every joint is at least z_near away, so it changes nothing for people a metre or more
 // from the camera. Not in the paper.
-class NearPlaneCost final : public ceres::SizedCostFunction<kNumJoints, kNumPoseParams> {
+class NearPlaneCost final : public PoseCostFunction {
  public:
   NearPlaneCost(PoseModel* model, double weight, double near_mm = kNearPlaneMm)
-      : model_(model), weight_(weight), near_mm_(near_mm) {}
+      : PoseCostFunction(model->num_joints(), model->num_params()),
+        model_(model), weight_(weight), near_mm_(near_mm) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 

@@ -13,10 +13,10 @@ TEST(NearPlaneCost, IsZeroInFrontAndPushesJointsBackBeyondThePlane) {
   std::mt19937 rng(4);
   PoseModel model(Skeleton::Default().value());
   model.SetReference(testing::RandomRotations(rng, 1.0));
-  PoseParams x = testing::RandomParams(rng, 0.3);  // Root 3–4 m away.
+  Eigen::VectorXd x = testing::RandomParams(rng, 0.3, model);  // Root 3–4 m away.
   NearPlaneCost cost(&model, 10.0);
   std::vector<double> r(cost.num_residuals());
-  std::vector<double> jacobian(cost.num_residuals() * kNumPoseParams);
+  std::vector<double> jacobian(cost.num_residuals() * model.num_params());
   const double* parameters[] = {x.data()};
   double* jacobians[] = {jacobian.data()};
   ASSERT_TRUE(cost.Evaluate(parameters, r.data(), jacobians));
@@ -26,7 +26,7 @@ TEST(NearPlaneCost, IsZeroInFrontAndPushesJointsBackBeyondThePlane) {
   // The root 50 mm from the camera: the joints nearer than 100 mm pull, by sqrt(w)·(100 − z).
   x[2] = 50.0;
   ASSERT_TRUE(cost.Evaluate(parameters, r.data(), nullptr));
-  const Joints3D& p = model.Positions(x.data());
+  const JointPositions& p = model.Positions(x.data());
   for (int j = 0; j < kNumJoints; ++j) {
     EXPECT_NEAR(r[j], p[j].z() < kNearPlaneMm ? std::sqrt(10.0) * (kNearPlaneMm - p[j].z()) : 0.0,
                 1e-9);

@@ -11,8 +11,6 @@ namespace vnect::fitting {
 
 namespace {
 
-using RowJacobian = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kNumPoseParams, Eigen::RowMajor>>;
-
 constexpr double kHalfPi = 0.5 * std::numbers::pi;
 
 // The rotations that move the legs' bones (hip: thigh, knee: shin, ankle: foot).
@@ -121,12 +119,11 @@ const PartialView& PosePrior::Observe(const Observation& observation) {
   }
   // A rotation moves every joint below it, so any of them that is seen observes it (a raised
   // hand in view holds the arm above it, also where the elbow is outside the image).
-  const JointChildren& children = Children();
+  const SkeletonTopology& body = *SkeletonTopology::Body();
   for (auto it = kJointsParentFirst.rbegin(); it != kJointsParentFirst.rend(); ++it) {
     const Joint j = *it;
     double observed = 0.0;
-    for (int k = 0; k < children.count[j]; ++k) {
-      const int c = children.child[j][k];
+    for (const int c : body.children(j)) {
       observed = std::max({observed, view_.observed[c], rotation_observed_[c]});
     }
     rotation_observed_[j] = observed;
@@ -136,13 +133,13 @@ const PartialView& PosePrior::Observe(const Observation& observation) {
 }
 
 PosePriorTarget PosePrior::Target() const {
-  PosePriorTarget target;
+  PosePriorTarget target(kNumJoints);
   target.rotations = last_observed_;
-  const JointChildren& children = Children();
+  const SkeletonTopology& body = *SkeletonTopology::Body();
   for (int j = 0; j < kNumJoints; ++j) {
     // No prior on the root (its rotation is the body's orientation in the camera, which has no
     // neutral value) and on leaves (no rotation); kFree leaves the legs to the network.
-    if (j == kRootJoint || children.count[j] == 0) continue;
+    if (j == kRootJoint || body.children(j).empty()) continue;
     if (options_.lower_body == LowerBodyPose::kFree && IsLegJoint(j)) continue;
     const double s = SmoothStep(Ramp(unobserved_s_[j], options_.hold_s,
                                      options_.hold_s + options_.blend_s));
@@ -159,9 +156,16 @@ void PosePrior::Remember(const JointRotations& fitted) {
   }
 }
 
-void PosePriorCost::SetTarget(const PosePriorTarget& target, const JointRotations& reference) {
-  for (int i = 0; i < kNumRotatedJoints; ++i) {
-    const int j = RotatedJoint(i);
+PosePriorCost::PosePriorCost(const PoseModel* model)
+    : PoseCostFunction(3 * model->num_rotated_joints(), model->num_params()),
+      model_(model),
+      omega_target_(model->num_rotated_joints(), Eigen::Vector3d::Zero()),
+      scale_(model->num_rotated_joints(), 0.0) {}
+
+void PosePriorCost::SetTarget(const PosePriorTarget& target) {
+  const JointRotations& reference = model_->reference();
+  for (int i = 0; i < model_->num_rotated_joints(); ++i) {
+    const int j = model_->RotatedJoint(i);
     scale_[i] = std::sqrt(target.weight[j]);
     omega_target_[i] = LogSO3(reference[j].transpose() * target.rotations[j]);
   }
@@ -170,14 +174,15 @@ void PosePriorCost::SetTarget(const PosePriorTarget& target, const JointRotation
 bool PosePriorCost::Evaluate(double const* const* parameters, double* residuals,
                              double** jacobians) const {
   const double* x = parameters[0];
-  for (int i = 0; i < kNumRotatedJoints; ++i) {
+  const int rotated = static_cast<int>(scale_.size());
+  for (int i = 0; i < rotated; ++i) {
     Eigen::Map<Eigen::Vector3d>(residuals + 3 * i) =
         scale_[i] * (Eigen::Map<const Eigen::Vector3d>(x + 3 + 3 * i) - omega_target_[i]);
   }
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    RowJacobian jac(jacobians[0], 3 * kNumRotatedJoints, kNumPoseParams);
+    JacobianMap jac = Jacobian(jacobians[0]);
     jac.setZero();
-    for (int i = 0; i < kNumRotatedJoints; ++i) {
+    for (int i = 0; i < rotated; ++i) {
       jac.block<3, 3>(3 * i, 3 + 3 * i).diagonal().setConstant(scale_[i]);
     }
   }

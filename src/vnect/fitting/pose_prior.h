@@ -4,12 +4,14 @@
 #include <cstdint>
 #include <string>
 
-#include <ceres/sized_cost_function.h>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "vnect/core/joints.h"
 #include "vnect/core/observation.h"
 #include "vnect/core/status.h"
+#include "vnect/fitting/pose_cost_function.h"
 #include "vnect/fitting/pose_model.h"
 #include "vnect/skeleton/kinematics.h"
 
@@ -64,10 +66,15 @@ std::array<double, kNumJoints> JointObservedness(const Observation& observation,
 // standing), with the arms hanging down and the legs of `lower_body` (kFree: standing).
 JointRotations NeutralPose(LowerBodyPose lower_body);
 
-// What the fit pulls the rotations of unobserved joints to.
+// What the fit pulls the rotations of unobserved joints to, one entry per joint of the skeleton's
+// topology.
 struct PosePriorTarget {
-  JointRotations rotations = IdentityRotations();  // θ*: local rotations, index = joint id.
-  std::array<double, kNumJoints> weight{};          // mm²/rad² per joint id; 0: no prior.
+  // No prior (weight 0) for `num_joints` joints.
+  explicit PosePriorTarget(int num_joints = kNumJoints)
+      : rotations(IdentityRotations(num_joints)), weight(num_joints, 0.0) {}
+
+  JointRotations rotations;   // θ*: local rotations, index = joint id.
+  std::vector<double> weight;  // mm²/rad² per joint id; 0: no prior.
 };
 
 // This frame's partial view, from PosePrior::Observe().
@@ -80,7 +87,8 @@ struct PartialView {
 };
 
 // The prior's state over a stream: per rotated joint, the rotation last fitted while it was
-// observed and how long it has not been since. Thread-compatible.
+// observed and how long it has not been since. It sees the body network's observation, so its
+// target is the body's 21 joints. Thread-compatible.
 class PosePrior {
  public:
   explicit PosePrior(const PosePriorOptions& options);
@@ -111,17 +119,20 @@ class PosePrior {
 // pose_model.h) against the ω* that reaches the target rotation, ω*_j = Log(θ_ref,jᵀ θ*_j). The
 // distance is measured in the tangent space at the reference, exact where the target is reached;
 // the reference is the previous frame's solution, so it is close to the target once held.
-class PosePriorCost final
-    : public ceres::SizedCostFunction<3 * kNumRotatedJoints, kNumPoseParams> {
+class PosePriorCost final : public PoseCostFunction {
  public:
-  // Sets the target for the next solves; `reference` is the model's θ_ref.
-  void SetTarget(const PosePriorTarget& target, const JointRotations& reference);
+  // No prior until SetTarget().
+  explicit PosePriorCost(const PoseModel* model);
+  // Sets the target (one entry per joint of the model) for the next solves, measured from the
+  // model's reference θ_ref.
+  void SetTarget(const PosePriorTarget& target);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
-  std::array<Eigen::Vector3d, kNumRotatedJoints> omega_target_{};
-  std::array<double, kNumRotatedJoints> scale_{};  // sqrt(w_j).
+  const PoseModel* model_;
+  std::vector<Eigen::Vector3d> omega_target_;  // Per rotated joint.
+  std::vector<double> scale_;                  // sqrt(w_j), per rotated joint.
 };
 
 }  // namespace vnect::fitting

@@ -8,6 +8,7 @@
 
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/fitting/test_util.h"
+#include "vnect/skeleton/hand_topology.h"
 #include "vnect/geometry/rotation.h"
 
 namespace vnect::fitting {
@@ -27,19 +28,23 @@ Observation SeenObservation(int64_t timestamp_us) {
 }
 
 TEST(PosePriorCost, IsZeroAtTheTargetAndMatchesNumericDerivatives) {
+  // On the body and on the body with both hands: the cost is sized by the model's topology.
+  for (const auto& topology : {SkeletonTopology::Body(), BodyWithHandsTopology()}) {
+  SCOPED_TRACE(topology->num_joints());
   std::mt19937 rng(3);
-  PoseModel model(Skeleton::Default().value());
-  model.SetReference(testing::RandomRotations(rng, 1.0));
-  PosePriorTarget target;
-  target.rotations = testing::RandomRotations(rng, 1.0);
-  for (int j = 0; j < kNumJoints; ++j) target.weight[j] = 10.0 * (j + 1);
-  PosePriorCost cost;
-  cost.SetTarget(target, model.reference());
+  PoseModel model(Skeleton::Default(1700.0, topology).value());
+  model.SetReference(testing::RandomRotations(rng, 1.0, *topology));
+  PosePriorTarget target(topology->num_joints());
+  target.rotations = testing::RandomRotations(rng, 1.0, *topology);
+  for (int j = 0; j < topology->num_joints(); ++j) target.weight[j] = 10.0 * (j + 1);
+  PosePriorCost cost(&model);
+  cost.SetTarget(target);
+  ASSERT_EQ(cost.num_residuals(), 3 * model.num_rotated_joints());
 
   // At the x that reaches the target, every rotation is the target's and the residual is zero.
-  PoseParams x = testing::RandomParams(rng, 0.0);
-  for (int i = 0; i < kNumRotatedJoints; ++i) {
-    const int j = RotatedJoint(i);
+  Eigen::VectorXd x = testing::RandomParams(rng, 0.0, model);
+  for (int i = 0; i < model.num_rotated_joints(); ++i) {
+    const int j = model.RotatedJoint(i);
     x.segment<3>(3 + 3 * i) = LogSO3(model.reference()[j].transpose() * target.rotations[j]);
   }
   const JointRotations reached = model.Rotations(x.data());
@@ -47,25 +52,28 @@ TEST(PosePriorCost, IsZeroAtTheTargetAndMatchesNumericDerivatives) {
   const double* parameters[] = {x.data()};
   ASSERT_TRUE(cost.Evaluate(parameters, r.data(), nullptr));
   for (double v : r) EXPECT_NEAR(v, 0.0, 1e-9);
-  for (int i = 0; i < kNumRotatedJoints; ++i) {
-    EXPECT_LT(AngleRad(reached[RotatedJoint(i)], target.rotations[RotatedJoint(i)]), 1e-9);
+  for (int i = 0; i < model.num_rotated_joints(); ++i) {
+    const int j = model.RotatedJoint(i);
+    EXPECT_LT(AngleRad(reached[j], target.rotations[j]), 1e-9);
   }
 
   // Elsewhere: the weighted distance, and the analytic Jacobian.
-  x = testing::RandomParams(rng, 0.4);
+  x = testing::RandomParams(rng, 0.4, model);
+  parameters[0] = x.data();  // The assignment may move x's storage.
   ASSERT_TRUE(cost.Evaluate(parameters, r.data(), nullptr));
-  const int i = 5, j = RotatedJoint(i);
+  const int i = model.num_rotated_joints() - 1, j = model.RotatedJoint(i);
   EXPECT_NEAR(r[3 * i], std::sqrt(target.weight[j]) *
                             (x[3 + 3 * i] - LogSO3(model.reference()[j].transpose() *
                                                    target.rotations[j])[0]), 1e-9);
   testing::ExpectGradientsMatch(cost, x, 1e-7);
+  }
 }
 
 TEST(NeutralPose, StandsSitsAndHangsTheArms) {
   const Skeleton skeleton = Skeleton::Default().value();
-  const Joints3D stand = ForwardKinematics(skeleton, NeutralPose(LowerBodyPose::kStand),
+  const JointPositions stand = ForwardKinematics(skeleton, NeutralPose(LowerBodyPose::kStand),
                                            Eigen::Vector3d::Zero());
-  const Joints3D sit = ForwardKinematics(skeleton, NeutralPose(LowerBodyPose::kSit),
+  const JointPositions sit = ForwardKinematics(skeleton, NeutralPose(LowerBodyPose::kSit),
                                          Eigen::Vector3d::Zero());
   for (auto [hip, knee, ankle, toe] : {std::array{kRightHip, kRightKnee, kRightAnkle, kRightToe},
                                        std::array{kLeftHip, kLeftKnee, kLeftAnkle, kLeftToe}}) {

@@ -11,8 +11,8 @@ TEST(Retarget, ReplacesBoneLengthsAndKeepsDirections) {
   std::mt19937 rng(31);
   const Skeleton observed_skeleton = Skeleton::Default(1950.0).value();
   const Skeleton skeleton = Skeleton::Default(1600.0).value();
-  const Joints3D observed =
-      ForwardKinematics(observed_skeleton, testing::RandomRotations(rng, 1.5), Eigen::Vector3d::Zero());
+  const Joints3D observed = BodyJoints(
+      ForwardKinematics(observed_skeleton, testing::RandomRotations(rng, 1.5), Eigen::Vector3d::Zero()));
   std::array<bool, kNumJoints> present;
   present.fill(true);
   std::array<bool, kNumJoints> retargeted;
@@ -30,7 +30,7 @@ TEST(Retarget, ReplacesBoneLengthsAndKeepsDirections) {
 
 TEST(Retarget, MarksTheSubtreeBelowAMissingJoint) {
   const Skeleton skeleton = Skeleton::Default().value();
-  Joints3D observed = skeleton.RestPositions();
+  Joints3D observed = BodyJoints(skeleton.RestPositions());
   std::array<bool, kNumJoints> present;
   present.fill(true);
   present[kRightElbow] = false;

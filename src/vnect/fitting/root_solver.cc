@@ -9,14 +9,15 @@ namespace {
 constexpr double kMinRootDepthMm = 10.0;
 }  // namespace
 
-StatusOr<Eigen::Vector3d> SolveRootPosition(const PinholeCamera& camera, const Joints3D& joints_mm,
-                                            const std::array<Eigen::Vector2d, kNumJoints>& keypoints_px,
-                                            const std::array<double, kNumJoints>& weights,
+StatusOr<Eigen::Vector3d> SolveRootPosition(const PinholeCamera& camera,
+                                            std::span<const Eigen::Vector3d> joints_mm,
+                                            std::span<const Eigen::Vector2d> keypoints_px,
+                                            std::span<const double> weights,
                                             int refine_iterations) {
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atb = Eigen::Vector3d::Zero();
   int used = 0;
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (size_t j = 0; j < joints_mm.size(); ++j) {
     const double w = weights[j];
     if (!(w > 0.0)) continue;
     ++used;
@@ -45,7 +46,7 @@ StatusOr<Eigen::Vector3d> SolveRootPosition(const PinholeCamera& camera, const J
     Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
     Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
     bool in_front = true;
-    for (int j = 0; j < kNumJoints; ++j) {
+    for (size_t j = 0; j < joints_mm.size(); ++j) {
       if (!(weights[j] > 0.0)) continue;
       const Eigen::Vector3d q = joints_mm[j] + d;
       if (q.z() < kMinRootDepthMm) {

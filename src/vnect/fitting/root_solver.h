@@ -1,5 +1,7 @@
 #pragma once
 
+#include <span>
+
 #include <array>
 
 #include <Eigen/Core>
@@ -18,9 +20,10 @@ namespace vnect::fitting {
 // re-projection error itself. This is the fitter's first-frame initialisation and the `--raw`
 // baseline. `keypoints_px` must be undistorted. Fails if fewer than 2 joints have weight > 0, the
 // system is degenerate, or the solution lies behind the camera.
-StatusOr<Eigen::Vector3d> SolveRootPosition(const PinholeCamera& camera, const Joints3D& joints_mm,
-                                            const std::array<Eigen::Vector2d, kNumJoints>& keypoints_px,
-                                            const std::array<double, kNumJoints>& weights,
+StatusOr<Eigen::Vector3d> SolveRootPosition(const PinholeCamera& camera,
+                                            std::span<const Eigen::Vector3d> joints_mm,
+                                            std::span<const Eigen::Vector2d> keypoints_px,
+                                            std::span<const double> weights,
                                             int refine_iterations = 3);
 
 }  // namespace vnect::fitting

@@ -18,8 +18,8 @@ struct Scene {
 
 Scene MakeScene(const Eigen::Vector3d& root, std::mt19937& rng) {
   Scene s;
-  s.relative = ForwardKinematics(Skeleton::Default().value(), testing::RandomRotations(rng, 1.0),
-                                 Eigen::Vector3d::Zero());
+  s.relative = BodyJoints(ForwardKinematics(Skeleton::Default().value(),
+                                           testing::RandomRotations(rng, 1.0), Eigen::Vector3d::Zero()));
   for (int j = 0; j < kNumJoints; ++j) {
     s.keypoints[j] = s.camera.Project<double>(Eigen::Vector3d(s.relative[j] + root));
     s.weights[j] = 1.0;

@@ -74,12 +74,14 @@ SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& ca
     : options_(options),
       camera_(camera),
       model_(skeleton),
+      target_(model_.num_joints()),
       smoothness_cost_(&model_, &temporal_, options.smoothness_weight),
       depth_cost_(&model_, &temporal_, options.depth_weight),
-      rotation_prior_cost_(options.rotation_prior_weight),
+      rotation_prior_cost_(model_, options.rotation_prior_weight),
+      pose_prior_cost_(&model_),
       near_plane_cost_(&model_, options.near_plane_weight),
-      problem_(ProblemOptions()) {
-  x_.setZero();
+      problem_(ProblemOptions()),
+      x_(Eigen::VectorXd::Zero(model_.num_params())) {
   // The Huber scale is in residual units, which carry sqrt(weight).
   if (options.ik_robust_scale_mm > 0.0) {
     ik_loss_ = std::make_unique<ceres::HuberLoss>(std::sqrt(options.ik_weight) *
@@ -89,7 +91,7 @@ SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& ca
     projection_loss_ = std::make_unique<ceres::HuberLoss>(std::sqrt(options.projection_weight) *
                                                            options.projection_robust_scale_px);
   }
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < model_.num_joints(); ++j) {
     ik_costs_.push_back(std::make_unique<IkCost>(&model_, &target_, j, options.ik_weight));
     projection_costs_.push_back(std::make_unique<ProjectionCost>(&model_, &camera_, &target_, j,
                                                                  options.projection_weight));
@@ -103,14 +105,15 @@ SkeletonFitter::SkeletonFitter(const Skeleton& skeleton, const PinholeCamera& ca
   }
   solver_options_.minimizer_type = ceres::TRUST_REGION;
   solver_options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  // 51 parameters, about 250 residuals: a dense normal-equations solve is the cheapest.
+  // 51 parameters for the body (147 with both hands), about 250 residuals (700): a dense
+  // normal-equations solve is the cheapest.
   solver_options_.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   solver_options_.max_num_iterations = options.max_iterations;
   solver_options_.function_tolerance = options.function_tolerance;
   solver_options_.num_threads = 1;
   solver_options_.logging_type = ceres::SILENT;
   solver_options_.minimizer_progress_to_stdout = false;
-  previous_rotations_ = IdentityRotations();
+  previous_rotations_ = IdentityRotations(model_.num_joints());
 }
 
 void SkeletonFitter::Reset() {
@@ -142,6 +145,13 @@ double SkeletonFitter::TermCost(const std::vector<std::unique_ptr<Term>>& terms)
 
 StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timestamp_us) {
   const Stopwatch stopwatch;
+  const size_t n = static_cast<size_t>(model_.num_joints());
+  if (static_cast<size_t>(target.num_joints()) != n || target.joints_3d_weight.size() != n ||
+      target.keypoints_px.size() != n || target.keypoints_weight.size() != n ||
+      target.prior.rotations.size() != n || target.prior.weight.size() != n) {
+    return InvalidArgumentError("fit target has " + std::to_string(target.num_joints()) +
+                                " joints, the skeleton " + std::to_string(n));
+  }
   target_ = target;
   // Temporal context: a gap (or a non-increasing timestamp) ends it.
   const int64_t dt_us = timestamp_us - previous_timestamp_us_;
@@ -154,7 +164,7 @@ StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timesta
     // webcam close-up the network's 3D puts a hand raised towards the lens so far forward that the
     // restart came out 80-140 px off where the warm solve was 20-25 px (docs/fitting.md).
     const TemporalTarget warm_temporal = temporal_;
-    const PoseParams warm_x = x_;
+    const Eigen::VectorXd warm_x = x_;
     const int64_t warm_dt_us = previous_dt_us_;
     const JointRotations warm_before_previous = before_previous_rotations_;
     Reset();
@@ -180,7 +190,7 @@ StatusOr<FitResult> SkeletonFitter::Fit(const FitTarget& target, int64_t timesta
 JointRotations SkeletonFitter::PredictedRotations(double dt_ratio) const {
   if (previous_dt_us_ <= 0) return previous_rotations_;
   JointRotations predicted = previous_rotations_;
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < model_.num_joints(); ++j) {
     const Eigen::Vector3d step =
         LogSO3(before_previous_rotations_[j].transpose() * previous_rotations_[j]);
     predicted[j] = previous_rotations_[j] *
@@ -193,12 +203,14 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   FitSummary summary;
   const int64_t dt_us = timestamp_us - previous_timestamp_us_;
   if (!has_previous_) {
-    std::array<bool, kNumJoints> present;
-    for (int j = 0; j < kNumJoints; ++j) present[j] = target_.joints_3d_weight[j] > 0.0;
+    const int n = model_.num_joints();
+    const std::unique_ptr<bool[]> present(new bool[n]);
+    for (int j = 0; j < n; ++j) present[j] = target_.joints_3d_weight[j] > 0.0;
     // Rotations that nothing observes start where the prior holds them.
     const JointRotations rotations =
-        AlignToPositions(model_.skeleton(), target_.joints_3d_mm, present, &target_.prior.rotations);
-    const Joints3D relative = ForwardKinematics(model_.skeleton(), rotations, Eigen::Vector3d::Zero());
+        AlignToPositions(model_.skeleton(), target_.joints_3d_mm, std::span<const bool>(present.get(), n),
+                         &target_.prior.rotations);
+    const JointPositions relative = ForwardKinematics(model_.skeleton(), rotations, Eigen::Vector3d::Zero());
     VNECT_ASSIGN_OR_RETURN(Eigen::Vector3d root,
                            SolveRootPosition(camera_, relative, target_.keypoints_px,
                                              target_.keypoints_weight));
@@ -206,7 +218,7 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
     // further forward than the head is from the lens), where no projection is defined and the
     // solve would stop at once: move the body back until every weighted joint is in front.
     double nearest_mm = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < kNumJoints; ++j) {
+    for (int j = 0; j < n; ++j) {
       if (target_.keypoints_weight[j] > 0.0) nearest_mm = std::min(nearest_mm, root.z() + relative[j].z());
     }
     if (nearest_mm < kNearPlaneMm) root.z() += kNearPlaneMm - nearest_mm;
@@ -218,9 +230,9 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
     temporal_.dt_ratio =
         previous_dt_us_ > 0 ? static_cast<double>(dt_us) / static_cast<double>(previous_dt_us_) : 1.0;
     model_.SetReference(PredictedRotations(temporal_.dt_ratio));
-    x_.tail<3 * kNumRotatedJoints>().setZero();  // x_'s root is the previous frame's.
+    x_.tail(3 * model_.num_rotated_joints()).setZero();  // x_'s root is the previous frame's.
   }
-  pose_prior_cost_.SetTarget(target_.prior, model_.reference());
+  pose_prior_cost_.SetTarget(target_.prior);
 
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(solver_options_, &problem_, &ceres_summary);
@@ -245,7 +257,7 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
   // weight 0.05) that the fit rightly ignores must not count as a lost fit.
   double reprojection_sum = 0.0;
   double weight_sum = 0.0;
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < model_.num_joints(); ++j) {
     const double w = target_.keypoints_weight[j];
     if (!(w > 0.0)) continue;
     const Eigen::Vector3d& p = result.joints_3d_global_mm[j];

@@ -101,7 +101,7 @@ struct FitSummary {
 struct FitResult {
   JointRotations rotations;               // θ_t (skeleton/kinematics.h).
   Eigen::Vector3d root_in_cam;            // d_t, mm.
-  Joints3D joints_3d_global_mm;           // P^G_t(θ_t, d_t), camera space, mm.
+  JointPositions joints_3d_global_mm;     // P^G_t(θ_t, d_t), camera space, mm.
   FitSummary summary;
 };
 
@@ -117,14 +117,15 @@ class SkeletonFitter {
                                                           const PinholeCamera& camera,
                                                           const SkeletonFitterOptions& options);
 
-  // Fits frame `timestamp_us` (strictly increasing between Reset()s). Fails, keeping no state,
+  // Fits frame `timestamp_us` (strictly increasing between Reset()s); `target` has one entry per
+  // joint of the skeleton's topology (else kInvalidArgument). Fails, keeping no state,
   // when the target cannot be initialised (fewer than 2 keypoints, root behind the camera); the
   // next frame then initialises again.
   StatusOr<FitResult> Fit(const FitTarget& target, int64_t timestamp_us);
 
   // Forgets the previous frames: the next Fit() initialises afresh.
   void Reset();
-  // Replaces the skeleton (e.g. after calibration) and resets.
+  // Replaces the skeleton by one of the same topology (e.g. after calibration) and resets.
   void SetSkeleton(const Skeleton& skeleton);
   const Skeleton& skeleton() const { return model_.skeleton(); }
 
@@ -156,7 +157,7 @@ class SkeletonFitter {
   NearPlaneCost near_plane_cost_;
   ceres::Problem problem_;
   ceres::Solver::Options solver_options_;
-  PoseParams x_;
+  Eigen::VectorXd x_;  // Sized once: the Problem holds its data pointer.
 
   bool has_previous_ = false;
   int64_t previous_timestamp_us_ = 0;

@@ -13,11 +13,12 @@ namespace vnect::fitting {
 namespace {
 
 FitTarget TargetFrom(const Observation& o, const Skeleton& skeleton) {
-  FitTarget t;
+  FitTarget t(kNumJoints);
   std::array<bool, kNumJoints> present;
   for (int j = 0; j < kNumJoints; ++j) present[j] = o.keypoints_2d[j].confidence > 0;
   std::array<bool, kNumJoints> retargeted;
-  t.joints_3d_mm = Retarget(skeleton, o.joints_3d_mm, present, &retargeted);
+  const Joints3D retargeted_mm = Retarget(skeleton, o.joints_3d_mm, present, &retargeted);
+  t.joints_3d_mm.assign(retargeted_mm.begin(), retargeted_mm.end());
   for (int j = 0; j < kNumJoints; ++j) {
     t.keypoints_px[j] = o.keypoints_2d[j].px;
     t.keypoints_weight[j] = o.keypoints_2d[j].confidence;
@@ -138,7 +139,7 @@ double SpinErrorMm(double warm_start_fraction) {
     JointRotations rotations = IdentityRotations();
     rotations[kRootJoint] = ExpSO3(Eigen::Vector3d(0.0, frame * 3.0 * M_PI / 30.0, 0.0));
     const Joints3D truth =
-        ForwardKinematics(skeleton, rotations, Eigen::Vector3d(0.0, 0.0, 4000.0));
+        BodyJoints(ForwardKinematics(skeleton, rotations, Eigen::Vector3d(0.0, 0.0, 4000.0)));
     const Observation o = testing::MakeObservation(camera, truth, frame, frame * 33'333, 0, 0, rng);
     auto result = fitter->Fit(TargetFrom(o, skeleton), o.timestamp_us);
     EXPECT_TRUE(result.ok()) << result.status().ToString();

@@ -210,12 +210,13 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
   }
 
   // P^L at the calibrated skeleton's scale, or retargeted onto the default proportions; the fit.
-  fitting::FitTarget target;
+  fitting::FitTarget target(skeleton_.num_joints());
   std::array<bool, kNumJoints> retargeted = present;
   if (observed_scale_.has_value()) {
     for (int j = 0; j < kNumJoints; ++j) target.joints_3d_mm[j] = *observed_scale_ * local[j];
   } else {
-    target.joints_3d_mm = fitting::Retarget(skeleton_, local, present, &retargeted);
+    const Joints3D joints = fitting::Retarget(skeleton_, local, present, &retargeted);
+    std::copy(joints.begin(), joints.end(), target.joints_3d_mm.begin());
   }
   for (int j = 0; j < kNumJoints; ++j) {
     const double confidence = present[j] ? observation.keypoints_2d[j].confidence : 0.0;
@@ -257,7 +258,7 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
     pose.world_from_camera = grounded.world_from_camera;
   }
   pose.state = TrackingState::kTracked;
-  pose.joints_3d_global_mm = ForwardKinematics(skeleton_, rotations, root);
+  pose.joints_3d_global_mm = BodyJoints(ForwardKinematics(skeleton_, rotations, root));
   pose.root_mm = root;
   for (int j = 0; j < kNumJoints; ++j) {
     pose.joints_3d_mm[j] = pose.joints_3d_global_mm[j] - root;

@@ -24,7 +24,7 @@ namespace {
 double CalibratedSizeOverTruth(const Skeleton& skeleton, const SkeletonPose& truth) {
   double calibrated = 0.0, real = 0.0;
   for (int j = 0; j < kNumJoints; ++j) {
-    if (j == kRootJoint || Children().count[kJointParent[j]] != 1) continue;
+    if (j == kRootJoint || skeleton.topology().children(kJointParent[j]).size() != 1) continue;
     calibrated += skeleton.bone_length_mm(j);
     real += (truth.joints_3d_global_mm[j] - truth.joints_3d_global_mm[kJointParent[j]]).norm();
   }

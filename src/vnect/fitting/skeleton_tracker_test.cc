@@ -37,9 +37,9 @@ TEST(SkeletonTracker, BeatsTheNoisyInputAndKeepsBoneLengths) {
       }
     }
     // Rotations and root reproduce the output positions.
-    JointRotations r;
+    JointRotations r(kNumJoints);
     for (int j = 0; j < kNumJoints; ++j) r[j] = pose->joint_rotations[j].toRotationMatrix();
-    const Joints3D fk = ForwardKinematics(skeleton, r, pose->root_mm);
+    const JointPositions fk = ForwardKinematics(skeleton, r, pose->root_mm);
     for (int j = 0; j < kNumJoints; ++j) EXPECT_LT((fk[j] - pose->joints_3d_global_mm[j]).norm(), 1e-6);
     if (frame < 10) continue;
     for (int j = 0; j < kNumJoints; ++j) {
@@ -94,7 +94,7 @@ TEST(SkeletonTracker, CalibratesBoneLengthsFromTheFirstFrames) {
   auto offsets = Skeleton::Default(1850.0)->rest_offsets();
   offsets[kRightElbow] *= 1.1;
   offsets[kLeftElbow] *= 1.1;
-  const Skeleton subject = Skeleton::FromRestOffsets(offsets).value();
+  const Skeleton subject = Skeleton::FromRestOffsets(SkeletonTopology::Body(), offsets).value();
   const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, 1280, 720).value();
   SyntheticMotion motion(subject, 13);
   std::mt19937 rng(14);

@@ -18,3 +18,8 @@ vnect_test(io_test
     observation_jsonl_test.cc
     pose_jsonl_test.cc
   DEPS vnect_io)
+
+# The body with both hands: fit and BVH (tests/bvh_threejs_hands_test.sh imports its BVH).
+vnect_test(hand_skeleton_bvh_test
+  SOURCES hand_skeleton_bvh_test.cc
+  DEPS vnect_io vnect_fitting)

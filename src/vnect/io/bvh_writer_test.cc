@@ -25,14 +25,14 @@ std::vector<SkeletonPose> RandomPoses(const Skeleton& skeleton, int count, uint3
   for (int f = 0; f < count; ++f) {
     JointRotations r = IdentityRotations();
     for (int j = 0; j < kNumJoints; ++j) {
-      if (Children().count[j] > 0) r[j] = ExpSO3(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 1.7);
+      if (!skeleton.topology().children(j).empty()) r[j] = ExpSO3(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 1.7);
     }
     SkeletonPose pose;
     pose.frame = f;
     pose.timestamp_us = f * 33'333;
     pose.state = TrackingState::kTracked;
     pose.root_mm = Eigen::Vector3d(300 * u(rng), 200 * u(rng), 3000 + 500 * u(rng));
-    pose.joints_3d_global_mm = ForwardKinematics(skeleton, r, pose.root_mm);
+    pose.joints_3d_global_mm = BodyJoints(ForwardKinematics(skeleton, r, pose.root_mm));
     for (int j = 0; j < kNumJoints; ++j) pose.joint_rotations[j] = Eigen::Quaterniond(r[j]);
     poses.push_back(pose);
   }

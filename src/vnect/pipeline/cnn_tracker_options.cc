@@ -32,14 +32,14 @@ SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
 
 StatusOr<Skeleton> BlazePoseSkeleton(double person_height_mm) {
   VNECT_ASSIGN_OR_RETURN(const Skeleton base, Skeleton::Default(person_height_mm));
-  std::array<Eigen::Vector3d, kNumJoints> offsets = base.rest_offsets();
+  std::vector<Eigen::Vector3d> offsets = base.rest_offsets();
   // In the default's units (half the shoulder width is 165 mm before scaling).
   const double scale = std::abs(offsets[kRightShoulder].x()) / 165.0;
   offsets[kHead] = scale * Eigen::Vector3d(0.0, -190.0, -10.0);
   offsets[kHeadTop] = scale * Eigen::Vector3d(0.0, -115.0, 10.0);
   offsets[kRightShoulder].y() = 0.0;
   offsets[kLeftShoulder].y() = 0.0;
-  VNECT_ASSIGN_OR_RETURN(const Skeleton shaped, Skeleton::FromRestOffsets(offsets));
+  VNECT_ASSIGN_OR_RETURN(const Skeleton shaped, base.WithRestOffsets(offsets));
   return shaped.ScaledToHeight(person_height_mm);
 }
 

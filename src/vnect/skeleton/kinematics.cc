@@ -6,32 +6,26 @@
 
 namespace vnect {
 
-const JointChildren& Children() {
-  static const JointChildren children = [] {
-    JointChildren c;
-    for (int j = 0; j < kNumJoints; ++j) {
-      const int parent = kJointParent[j];
-      if (parent < 0) continue;
-      CHECK_LT(c.count[parent], 3) << "more than 3 children of " << kJointName[parent];
-      c.child[parent][c.count[parent]++] = j;
-    }
-    return c;
-  }();
-  return children;
+JointRotations IdentityRotations(int num_joints) {
+  return JointRotations(num_joints, Eigen::Matrix3d::Identity());
 }
 
-JointRotations IdentityRotations() {
-  JointRotations r;
-  r.fill(Eigen::Matrix3d::Identity());
-  return r;
+Joints3D BodyJoints(std::span<const Eigen::Vector3d> positions) {
+  CHECK_GE(positions.size(), static_cast<size_t>(kNumJoints)) << "fewer joints than the body's";
+  Joints3D body;
+  for (int j = 0; j < kNumJoints; ++j) body[j] = positions[j];
+  return body;
 }
 
-Joints3D ForwardKinematics(const Skeleton& skeleton, const JointRotations& rotations,
-                           const Eigen::Vector3d& root_in_cam, JointRotations* global_rotations) {
-  Joints3D p;
-  JointRotations g;
-  for (Joint j : kJointsParentFirst) {
-    const int parent = kJointParent[j];
+JointPositions ForwardKinematics(const Skeleton& skeleton, const JointRotations& rotations,
+                                 const Eigen::Vector3d& root_in_cam,
+                                 JointRotations* global_rotations) {
+  const SkeletonTopology& topology = skeleton.topology();
+  CHECK_EQ(rotations.size(), static_cast<size_t>(topology.num_joints()));
+  JointPositions p(topology.num_joints());
+  JointRotations g(topology.num_joints());
+  for (int j : topology.parent_first()) {
+    const int parent = topology.parent(j);
     if (parent < 0) {
       p[j] = root_in_cam;
       g[j] = rotations[j];
@@ -53,22 +47,24 @@ Eigen::Matrix3d MinimalRotation(const Eigen::Vector3d& a, const Eigen::Vector3d&
 
 }  // namespace
 
-JointRotations AlignToPositions(const Skeleton& skeleton, const Joints3D& joints_mm,
-                                const std::array<bool, kNumJoints>& present,
+JointRotations AlignToPositions(const Skeleton& skeleton, std::span<const Eigen::Vector3d> joints_mm,
+                                std::span<const bool> present,
                                 const JointRotations* reference) {
-  const JointChildren& children = Children();
-  JointRotations local = IdentityRotations();
-  JointRotations global = IdentityRotations();
-  for (Joint j : kJointsParentFirst) {
-    const int parent = kJointParent[j];
+  const SkeletonTopology& topology = skeleton.topology();
+  const size_t n = static_cast<size_t>(topology.num_joints());
+  CHECK(joints_mm.size() == n && present.size() == n && (reference == nullptr || reference->size() == n))
+      << "AlignToPositions: inputs not sized by the skeleton's topology";
+  JointRotations local = IdentityRotations(topology.num_joints());
+  JointRotations global = IdentityRotations(topology.num_joints());
+  for (int j : topology.parent_first()) {
+    const int parent = topology.parent(j);
     const Eigen::Matrix3d parent_global =
         parent < 0 ? Eigen::Matrix3d::Identity() : global[parent];
     // Bones from j to its present children: rest offsets (in j's frame) and observed vectors.
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
     int usable = 0;
     int last_child = -1;
-    for (int k = 0; k < children.count[j]; ++k) {
-      const int c = children.child[j][k];
+    for (const int c : topology.children(j)) {
       if (!present[j] || !present[c]) continue;
       const Eigen::Vector3d observed = joints_mm[c] - joints_mm[j];
       if (observed.norm() < 1e-6) continue;

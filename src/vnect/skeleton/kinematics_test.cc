@@ -13,7 +13,7 @@ JointRotations RandomRotations(std::mt19937& rng, double max_angle_rad) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   JointRotations r = IdentityRotations();
   for (int j = 0; j < kNumJoints; ++j) {
-    if (Children().count[j] == 0) continue;  // Leaves move nothing.
+    if (SkeletonTopology::Body()->children(j).empty()) continue;  // Leaves move nothing.
     r[j] = ExpSO3(Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized() * max_angle_rad * u(rng));
   }
   return r;
@@ -22,7 +22,7 @@ JointRotations RandomRotations(std::mt19937& rng, double max_angle_rad) {
 TEST(ForwardKinematics, IdentityGivesTheRestPoseAtTheRoot) {
   const Skeleton s = Skeleton::Default().value();
   const Eigen::Vector3d root(100, -50, 3000);
-  const Joints3D p = ForwardKinematics(s, IdentityRotations(), root);
+  const JointPositions p = ForwardKinematics(s, IdentityRotations(), root);
   const auto rest = s.RestPositions();
   for (int j = 0; j < kNumJoints; ++j) EXPECT_LT((p[j] - (rest[j] + root)).norm(), 1e-9);
 }
@@ -31,7 +31,7 @@ TEST(ForwardKinematics, KeepsBoneLengthsAndMovesOnlyDescendants) {
   const Skeleton s = Skeleton::Default().value();
   std::mt19937 rng(1);
   const JointRotations r = RandomRotations(rng, 2.0);
-  const Joints3D p = ForwardKinematics(s, r, Eigen::Vector3d(0, 0, 3000));
+  const JointPositions p = ForwardKinematics(s, r, Eigen::Vector3d(0, 0, 3000));
   for (int j = 0; j < kNumJoints; ++j) {
     if (kJointParent[j] < 0) continue;
     EXPECT_NEAR((p[j] - p[kJointParent[j]]).norm(), s.bone_length_mm(j), 1e-9) << kJointName[j];
@@ -39,7 +39,7 @@ TEST(ForwardKinematics, KeepsBoneLengthsAndMovesOnlyDescendants) {
   // Bending the right elbow moves the wrist and hand only.
   JointRotations bent = r;
   bent[kRightElbow] = bent[kRightElbow] * ExpSO3(Eigen::Vector3d(0, 0, 0.5));
-  const Joints3D q = ForwardKinematics(s, bent, Eigen::Vector3d(0, 0, 3000));
+  const JointPositions q = ForwardKinematics(s, bent, Eigen::Vector3d(0, 0, 3000));
   for (int j = 0; j < kNumJoints; ++j) {
     const bool moves = j == kRightWrist || j == kRightHand;
     EXPECT_EQ((q[j] - p[j]).norm() > 1e-6, moves) << kJointName[j];
@@ -53,8 +53,8 @@ TEST(AlignToPositions, RecoversAnyPoseOfTheSameSkeleton) {
   present.fill(true);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Vector3d root(50, 20, 2500);
-    const Joints3D target = ForwardKinematics(s, RandomRotations(rng, 2.5), root);
-    const Joints3D fitted = ForwardKinematics(s, AlignToPositions(s, target, present), root);
+    const JointPositions target = ForwardKinematics(s, RandomRotations(rng, 2.5), root);
+    const JointPositions fitted = ForwardKinematics(s, AlignToPositions(s, target, present), root);
     for (int j = 0; j < kNumJoints; ++j) {
       EXPECT_LT((fitted[j] - target[j]).norm(), 1e-6) << "trial " << trial << " " << kJointName[j];
     }
@@ -64,13 +64,13 @@ TEST(AlignToPositions, RecoversAnyPoseOfTheSameSkeleton) {
 TEST(AlignToPositions, SkipsMissingJoints) {
   const Skeleton s = Skeleton::Default().value();
   std::mt19937 rng(3);
-  const Joints3D target = ForwardKinematics(s, RandomRotations(rng, 1.0), Eigen::Vector3d::Zero());
+  const JointPositions target = ForwardKinematics(s, RandomRotations(rng, 1.0), Eigen::Vector3d::Zero());
   std::array<bool, kNumJoints> present;
   present.fill(true);
   present[kLeftElbow] = false;
-  Joints3D corrupted = target;
+  JointPositions corrupted = target;
   corrupted[kLeftElbow] = Eigen::Vector3d::Constant(1e6);  // Must not be looked at.
-  const Joints3D fitted = ForwardKinematics(s, AlignToPositions(s, corrupted, present),
+  const JointPositions fitted = ForwardKinematics(s, AlignToPositions(s, corrupted, present),
                                             Eigen::Vector3d::Zero());
   for (int j : {kRightWrist, kLeftKnee, kHeadTop, kRightToe}) {
     EXPECT_LT((fitted[j] - target[j]).norm(), 1e-6) << kJointName[j];

@@ -7,6 +7,8 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include <glog/logging.h>
+
 #include "vnect/skeleton/kinematics.h"
 
 namespace vnect {
@@ -128,16 +130,18 @@ double DebiasedSquaredLength(const std::vector<Eigen::Vector3d>& vectors, double
 // partly absorbs the noise that makes it look like the base. The noise of the joint-to-child
 // vectors is estimated from their own length spread (ScaledNoiseVariance), since the group's joint
 // may be the root, which root-relative P^L has without noise; child-to-child vectors have a bone's.
-std::array<Eigen::Vector3d, 3> GroupShapeFromDistances(
-    const std::vector<std::array<Eigen::Vector3d, 4>>& points, int count,
-    const Eigen::Vector3d& bone_noise_variance, const std::array<Eigen::Vector3d, 3>& oriented) {
+// With more than three children (a hand and its fingers) the offsets span at most three
+// dimensions: the three largest eigenvalues are kept.
+std::vector<Eigen::Vector3d> GroupShapeFromDistances(
+    const std::vector<std::vector<Eigen::Vector3d>>& points, int count,
+    const Eigen::Vector3d& bone_noise_variance, const std::vector<Eigen::Vector3d>& oriented) {
   std::vector<BoneSamples> spokes(count);
   for (int k = 0; k < count; ++k) {
     for (const auto& frame : points) spokes[k].vectors.push_back(frame[k + 1] - frame[0]);
     spokes[k].vectors = WithoutLengthOutliers(spokes[k].vectors);
   }
   const double spoke_noise_variance = ScaledNoiseVariance(spokes, bone_noise_variance).sum();
-  Eigen::Matrix4d squared = Eigen::Matrix4d::Zero();
+  Eigen::MatrixXd squared = Eigen::MatrixXd::Zero(count + 1, count + 1);
   for (int a = 0; a <= count; ++a) {
     for (int b = a + 1; b <= count; ++b) {
       std::vector<Eigen::Vector3d> differences;
@@ -155,34 +159,40 @@ std::array<Eigen::Vector3d, 3> GroupShapeFromDistances(
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram);
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(count, 3);  // Rows: the children's offsets.
-  x.leftCols(count) = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  const int rank = std::min(count, 3);  // Eigenvalues ascend: the largest are the last.
+  x.leftCols(rank) = eigen.eigenvectors().rightCols(rank) *
+                     eigen.eigenvalues().tail(rank).cwiseMax(0.0).cwiseSqrt().asDiagonal();
   Eigen::MatrixXd target(count, 3);
   for (int k = 0; k < count; ++k) target.row(k) = oriented[k].transpose();
   const Eigen::Matrix3d h = x.transpose() * target;
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::MatrixXd turned = x * svd.matrixU() * svd.matrixV().transpose();
-  std::array<Eigen::Vector3d, 3> shape;
+  std::vector<Eigen::Vector3d> shape(count);
   for (int k = 0; k < count; ++k) shape[k] = turned.row(k).transpose();
   return shape;
 }
 
 }  // namespace
 
-void SkeletonCalibrator::Add(const Joints3D& joints_mm, const std::array<bool, kNumJoints>& present) {
-  frames_.push_back({joints_mm, present});
+void SkeletonCalibrator::Add(std::span<const Eigen::Vector3d> joints_mm,
+                             std::span<const bool> present) {
+  const size_t n = static_cast<size_t>(base_.num_joints());
+  CHECK(joints_mm.size() == n && present.size() == n)
+      << "SkeletonCalibrator::Add: a frame not sized by the skeleton's topology";
+  frames_.push_back({{joints_mm.begin(), joints_mm.end()}, {present.begin(), present.end()}});
 }
 
 StatusOr<Skeleton> SkeletonCalibrator::Build() const {
   if (frames_.empty()) return FailedPreconditionError("skeleton calibration saw no frames");
-  const JointChildren& children = Children();
-  std::array<Eigen::Vector3d, kNumJoints> offsets = base_.rest_offsets();
+  const SkeletonTopology& topology = base_.topology();
+  std::vector<Eigen::Vector3d> offsets = base_.rest_offsets();
 
   // One-child bones: E|b + n|² = |b|² + tr Σ_n for any rotation of b, so the mean squared length
   // less the noise variance is unbiased, however fast the bone turns.
   std::vector<BoneSamples> bones;
-  for (int j = 0; j < kNumJoints; ++j) {
-    if (children.count[j] != 1) continue;
-    BoneSamples bone{.child = children.child[j][0], .vectors = {}};
+  for (int j = 0; j < topology.num_joints(); ++j) {
+    if (topology.children(j).size() != 1) continue;
+    BoneSamples bone{.child = topology.children(j)[0], .vectors = {}};
     for (const Frame& frame : frames_) {
       if (frame.present[j] && frame.present[bone.child]) {
         bone.vectors.push_back(frame.joints_mm[bone.child] - frame.joints_mm[j]);
@@ -197,18 +207,18 @@ StatusOr<Skeleton> SkeletonCalibrator::Build() const {
     if (squared > 1.0) offsets[bone.child] = base_.rest_offset(bone.child).normalized() * std::sqrt(squared);
   }
 
-  for (int j = 0; j < kNumJoints; ++j) {
-    if (children.count[j] < 2) continue;
+  for (int j = 0; j < topology.num_joints(); ++j) {
+    const std::vector<int>& children = topology.children(j);
+    const int num_children = static_cast<int>(children.size());
+    if (num_children < 2) continue;
     // A rigid group: only frames where all of it is seen.
-    std::array<Eigen::Vector3d, 3> sum;
-    sum.fill(Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector3d> sum(num_children, Eigen::Vector3d::Zero());
     int count = 0;
-    std::vector<std::array<Eigen::Vector3d, 4>> points;  // The joint, then its children.
+    std::vector<std::vector<Eigen::Vector3d>> points;  // The joint, then its children.
     for (const Frame& frame : frames_) {
       bool complete = frame.present[j];
       Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-      for (int k = 0; k < children.count[j]; ++k) {
-        const int c = children.child[j][k];
+      for (const int c : children) {
         complete = complete && frame.present[c];
         if (complete) h += (frame.joints_mm[c] - frame.joints_mm[j]) * base_.rest_offset(c).transpose();
       }
@@ -218,23 +228,23 @@ StatusOr<Skeleton> SkeletonCalibrator::Build() const {
       Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
       d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
       const Eigen::Matrix3d rest_from_observed = svd.matrixV() * d * svd.matrixU().transpose();
-      for (int k = 0; k < children.count[j]; ++k) {
-        const int c = children.child[j][k];
+      for (int k = 0; k < num_children; ++k) {
+        const int c = children[k];
         sum[k] += rest_from_observed * (frame.joints_mm[c] - frame.joints_mm[j]);
       }
       ++count;
-      std::array<Eigen::Vector3d, 4>& p = points.emplace_back();
+      std::vector<Eigen::Vector3d>& p = points.emplace_back(num_children + 1);
       p[0] = frame.joints_mm[j];
-      for (int k = 0; k < children.count[j]; ++k) p[k + 1] = frame.joints_mm[children.child[j][k]];
+      for (int k = 0; k < num_children; ++k) p[k + 1] = frame.joints_mm[children[k]];
     }
     if (count == 0) continue;
-    std::array<Eigen::Vector3d, 3> kabsch_mean;
-    for (int k = 0; k < children.count[j]; ++k) kabsch_mean[k] = sum[k] / count;
-    const std::array<Eigen::Vector3d, 3> shape =
-        GroupShapeFromDistances(points, children.count[j], bone_noise_variance, kabsch_mean);
-    for (int k = 0; k < children.count[j]; ++k) offsets[children.child[j][k]] = shape[k];
+    std::vector<Eigen::Vector3d> kabsch_mean(num_children);
+    for (int k = 0; k < num_children; ++k) kabsch_mean[k] = sum[k] / count;
+    const std::vector<Eigen::Vector3d> shape =
+        GroupShapeFromDistances(points, num_children, bone_noise_variance, kabsch_mean);
+    for (int k = 0; k < num_children; ++k) offsets[children[k]] = shape[k];
   }
-  return Skeleton::FromRestOffsets(offsets);
+  return base_.WithRestOffsets(std::move(offsets));
 }
 
 }  // namespace vnect

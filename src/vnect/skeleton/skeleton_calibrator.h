@@ -1,6 +1,6 @@
 #pragma once
 
-#include <array>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,7 +26,7 @@ namespace vnect {
 //   length is the root of the mean squared observed length less that variance (frames whose
 //   length is an outlier, beyond 3 median absolute deviations, left out).
 // * The rigid group of a joint with several children (pelvis: spine and hips; neck: head and
-//   shoulders): every pairwise distance of its four points is debiased in the same way (the
+//   shoulders; a hand: its fingers): every pairwise distance of its four points is debiased in the same way (the
 //   noise of the joint-to-child vectors fitted from their own spread, since the root has none in
 //   root-relative P^L), classical multidimensional scaling turns the distances into the
 //   children's offsets, and these are turned onto the mean of the frames' groups after rotating
@@ -37,8 +37,9 @@ class SkeletonCalibrator {
  public:
   explicit SkeletonCalibrator(const Skeleton& base) : base_(base) {}
 
-  // Adds one frame of root-relative 3D joints (mm); joints with present[j] false are skipped.
-  void Add(const Joints3D& joints_mm, const std::array<bool, kNumJoints>& present);
+  // Adds one frame of root-relative 3D joints (mm, one per joint of the base skeleton's topology;
+  // a body Joints3D for the body); joints with present[j] false are skipped.
+  void Add(std::span<const Eigen::Vector3d> joints_mm, std::span<const bool> present);
 
   int frames() const { return static_cast<int>(frames_.size()); }
 
@@ -47,8 +48,8 @@ class SkeletonCalibrator {
 
  private:
   struct Frame {
-    Joints3D joints_mm;
-    std::array<bool, kNumJoints> present;
+    std::vector<Eigen::Vector3d> joints_mm;
+    std::vector<bool> present;
   };
   Skeleton base_;
   std::vector<Frame> frames_;

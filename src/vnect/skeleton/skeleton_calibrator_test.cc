@@ -18,7 +18,7 @@ TEST(SkeletonCalibrator, RecoversTheSubjectsProportionsFromNoisyFrames) {
   offsets[kLeftKnee] *= 1.1;
   offsets[kRightShoulder] = {-190, 40, 10};
   offsets[kLeftShoulder] = {190, 40, 10};
-  const Skeleton subject = Skeleton::FromRestOffsets(offsets).value();
+  const Skeleton subject = Skeleton::FromRestOffsets(SkeletonTopology::Body(), offsets).value();
 
   SkeletonCalibrator calibrator(Skeleton::Default().value());
   std::mt19937 rng(5);
@@ -40,7 +40,7 @@ TEST(SkeletonCalibrator, RecoversTheSubjectsProportionsFromNoisyFrames) {
     for (int j = 0; j < kNumJoints; ++j) {
       r[j] = ExpSO3(axis[j] * 0.5 * std::sin(M_PI * frame / 30.0 + phase[j]));
     }
-    Joints3D p = ForwardKinematics(subject, r, Eigen::Vector3d::Zero());
+    JointPositions p = ForwardKinematics(subject, r, Eigen::Vector3d::Zero());
     for (auto& joint : p) joint += Eigen::Vector3d(25 * noise(rng), 25 * noise(rng), 50 * noise(rng));
     calibrator.Add(p, present);
   }
@@ -49,7 +49,7 @@ TEST(SkeletonCalibrator, RecoversTheSubjectsProportionsFromNoisyFrames) {
   for (int j = 0; j < kNumJoints; ++j) {
     if (j == kRootJoint) continue;
     // Group bones are short and their alignment absorbs part of the noise: looser.
-    const bool in_group = Children().count[kJointParent[j]] > 1;
+    const bool in_group = SkeletonTopology::Body()->children(kJointParent[j]).size() > 1;
     EXPECT_NEAR(calibrated.bone_length_mm(j), subject.bone_length_mm(j), in_group ? 20.0 : 10.0)
         << kJointName[j];
     sum_error += calibrated.bone_length_mm(j) - subject.bone_length_mm(j);
@@ -84,7 +84,7 @@ TEST(SkeletonCalibrator, KeepsTheLengthsOfFastTurningBones) {
       r[j] = ExpSO3(Eigen::Vector3d(swing, 0.3 * swing, 0.0));
     }
     // Root-relative, as P^L is: the pelvis is exactly 0, every other joint is noisy.
-    Joints3D p = ForwardKinematics(subject, r, Eigen::Vector3d::Zero());
+    JointPositions p = ForwardKinematics(subject, r, Eigen::Vector3d::Zero());
     for (int j = 0; j < kNumJoints; ++j) {
       if (j != kRootJoint) p[j] += Eigen::Vector3d(25 * noise(rng), 25 * noise(rng), 50 * noise(rng));
     }
@@ -93,7 +93,7 @@ TEST(SkeletonCalibrator, KeepsTheLengthsOfFastTurningBones) {
   const Skeleton calibrated = calibrator.Build().value();
   double calibrated_sum = 0.0, subject_sum = 0.0;
   for (int j = 0; j < kNumJoints; ++j) {
-    if (j == kRootJoint || Children().count[kJointParent[j]] != 1) continue;
+    if (j == kRootJoint || SkeletonTopology::Body()->children(kJointParent[j]).size() != 1) continue;
     // Hands and toes are shorter than the noise: looser.
     const double tolerance = subject.bone_length_mm(j) < 200.0 ? 0.3 : 0.08;
     EXPECT_NEAR(calibrated.bone_length_mm(j) / subject.bone_length_mm(j), 1.0, tolerance) << kJointName[j];
@@ -111,7 +111,7 @@ TEST(SkeletonCalibrator, KeepsUnseenBonesAndFailsWithoutFrames) {
   std::array<bool, kNumJoints> present;
   present.fill(true);
   present[kLeftWrist] = false;
-  Joints3D p = ForwardKinematics(Skeleton::Default(2000.0).value(), IdentityRotations(),
+  JointPositions p = ForwardKinematics(Skeleton::Default(2000.0).value(), IdentityRotations(),
                                  Eigen::Vector3d::Zero());
   for (int frame = 0; frame < 5; ++frame) calibrator.Add(p, present);
   const Skeleton calibrated = calibrator.Build().value();

@@ -40,9 +40,9 @@ TEST(Skeleton, DefaultProportionsArePlausible) {
 
 TEST(Skeleton, FromRestOffsetsRejectsDegenerateBones) {
   auto offsets = Skeleton::Normalized().rest_offsets();
-  EXPECT_TRUE(Skeleton::FromRestOffsets(offsets).ok());
+  EXPECT_TRUE(Skeleton::FromRestOffsets(SkeletonTopology::Body(), offsets).ok());
   offsets[kLeftElbow] = Eigen::Vector3d::Zero();
-  auto bad = Skeleton::FromRestOffsets(offsets);
+  auto bad = Skeleton::FromRestOffsets(SkeletonTopology::Body(), offsets);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("l_elbow"), std::string::npos);
 }

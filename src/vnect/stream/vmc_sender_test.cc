@@ -36,7 +36,7 @@ SkeletonPose RandomPose(const Skeleton& skeleton, std::mt19937& rng) {
     rotations[j] = pose.joint_rotations[j].toRotationMatrix();
   }
   pose.root_mm = Eigen::Vector3d(150.0, -80.0, 3200.0);
-  pose.joints_3d_global_mm = ForwardKinematics(skeleton, rotations, pose.root_mm);
+  pose.joints_3d_global_mm = BodyJoints(ForwardKinematics(skeleton, rotations, pose.root_mm));
   return pose;
 }
 
@@ -60,10 +60,10 @@ TEST(ToVmcFrame, RestPoseStandsOnTheFloorInFrontOfTheCamera) {
 // A skeleton unlike the default one, as calibration makes: longer forearms and shins, a shorter
 // spine. The VMC stream must carry these offsets, not the default proportions'.
 Skeleton CalibratedLikeSkeleton() {
-  std::array<Eigen::Vector3d, kNumJoints> offsets = Skeleton::Default(1750.0)->rest_offsets();
+  std::vector<Eigen::Vector3d> offsets = Skeleton::Default(1750.0)->rest_offsets();
   for (Joint j : {kRightWrist, kLeftWrist, kRightAnkle, kLeftAnkle}) offsets[j] *= 1.2;
   offsets[kSpine] *= 0.8;
-  return *Skeleton::FromRestOffsets(offsets);
+  return *Skeleton::FromRestOffsets(SkeletonTopology::Body(), offsets);
 }
 
 // A VMC receiver composes local transforms down Unity's bone hierarchy. Doing that with the
