@@ -25,3 +25,8 @@ foreach(reader observation_jsonl pose_jsonl bvh_reader)
     DEPS vnect_io
     SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds/${reader})
 endforeach()
+
+# The body with both hands: fit and BVH (tests/bvh_threejs_hands_test.sh imports its BVH).
+vnect_test(hand_skeleton_bvh_test
+  SOURCES hand_skeleton_bvh_test.cc
+  DEPS vnect_io vnect_fitting)
