@@ -30,3 +30,17 @@ vnect_script_test(display_xvfb display_xvfb_test.sh 180 $<TARGET_FILE:vnect> ${V
 vnect_script_test(vmc_oscdump vmc_oscdump_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
 # The live path: an HTTP MJPEG stream served by FFmpeg at the video's frame rate.
 vnect_script_test(live_stream live_stream_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
+
+# Faults mid-run (docs/run.md, "When things go wrong"). Their scratch files go to the build folder.
+function(vnect_fault_test name script timeout_s)
+  vnect_script_test(${name} ${script} ${timeout_s} $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
+endfunction()
+# A video truncated or corrupt half-way: the frames before it, every output finished, exit 1.
+vnect_fault_test(run_damaged_video run_damaged_video_test.sh 300)
+# SIGINT and SIGTERM to a running `vnect run`: the outputs finished for the frames done, exit 0.
+vnect_fault_test(run_signals run_signals_test.sh 300)
+# An HTTP stream that drops, stalls, or comes back (--reconnect).
+vnect_fault_test(run_stream_faults run_stream_faults_test.sh 300)
+# A file size limit standing in for a full disk: exit 1, no half-file under the final name.
+vnect_fault_test(run_disk_full run_disk_full_test.sh 300)

@@ -2,7 +2,7 @@
 # CI test of the live path: FFmpeg serves the shared video as an MJPEG stream over HTTP at its own
 # frame rate (a network camera); `vnect run` reads the URL, timestamps frames on arrival, drops
 # frames when it falls behind (and counts them), tracks the person, and ends by itself when the
-# stream stops.
+# stream stops: with exit status 1 and a message, since a stream that stops is a loss to it.
 # Usage: live_stream_test.sh VNECT_BINARY DATA_DIR
 set -euo pipefail
 VNECT=$1
@@ -15,9 +15,13 @@ ffmpeg -loglevel error -re -i "$DATA/video/single_person_white_bg.mp4" -f mpjpeg
 SERVER_PID=$!
 BACKGROUND_PIDS+=("$SERVER_PID")
 sleep 1
-"$VNECT" run --input "$URL" --model lite --json "$WORK/poses.jsonl" 2> "$WORK/summary.txt"
+status=0
+"$VNECT" run --input "$URL" --model lite --json "$WORK/poses.jsonl" 2> "$WORK/summary.txt" ||
+  status=$?
 wait "$SERVER_PID" || true
 cat "$WORK/summary.txt"
+[ "$status" -eq 1 ] || fail "exit status $status when the stream stopped, expected 1"
+grep -q "stopped delivering frames" "$WORK/summary.txt" || fail "no message saying the stream stopped"
 
 # 208 frames were sent; the summary says how many were processed and dropped.
 read -r frames tracked dropped < <(sed -n 's/^frames \([0-9]*\), tracked \([0-9]*\) .*dropped \([0-9]*\),.*/\1 \2 \3/p' \

@@ -19,8 +19,17 @@ namespace vnect::app {
 namespace {
 
 std::atomic<RunJob*> g_running_job{nullptr};
+std::atomic<int> g_stop_signal{0};
 
-void OnInterrupt(int) {
+// SIGINT/SIGTERM: the run stops after the frames in flight and finishes its outputs (the BVH and
+// overlay hold every frame written). A second signal while that is under way ends the process at
+// once (the outputs' temporaries are then left, never a partial file under a final name).
+void OnInterrupt(int signal_number) {
+  if (g_stop_signal.exchange(signal_number) != 0) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+    return;
+  }
   if (RunJob* job = g_running_job.load()) job->RequestStop();
 }
 
@@ -137,6 +146,9 @@ int RunRun(int argc, char** argv) {
   app.add_flag("--realtime", options.source.realtime,
                "play a file or image sequence at its frame rate, dropping frames when behind "
                "(as a camera would), e.g. to replay a recording into --vmc or --websocket");
+  app.add_flag("--reconnect", options.source.reconnect,
+               "when a camera or stream stops delivering (unplugged, network lost or stalled 5 s), "
+               "reopen it with a growing pause (0.25 s to 8 s) until it is back or Ctrl-C");
   bool quiet = false;
   app.add_flag("--quiet", quiet, "no progress line and no summary");
   try {
@@ -193,6 +205,19 @@ int RunRun(int argc, char** argv) {
   std::signal(SIGTERM, SIG_DFL);
   g_running_job.store(nullptr);
   progress.End();
+  if (const int signal_number = g_stop_signal.load(); signal_number != 0) {
+    std::fprintf(stderr, "vnect run: stopped by %s after %lld frames\n",
+                 signal_number == SIGINT ? "SIGINT" : "SIGTERM",
+                 static_cast<long long>(summary.frames));
+  }
+  // The summary also after an error: the frames before it were processed and are in the outputs.
+  if (!quiet && summary.frames > 0) {
+    std::fprintf(stderr, "%s: %s\n%s", (*job)->source().description().c_str(),
+                 (*job)->regressor_name().c_str(), summary.Report().c_str());
+    for (const std::string& line : (*job)->outputs_report()) {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+  }
   if (!status.ok()) {
     std::fprintf(stderr, "vnect run: %s\n", status.ToString().c_str());
     const std::vector<std::string> written = (*job)->written_files();
@@ -207,8 +232,6 @@ int RunRun(int argc, char** argv) {
     return 1;
   }
   if (!quiet) {
-    std::fprintf(stderr, "%s: %s\n%s", (*job)->source().description().c_str(),
-                 (*job)->regressor_name().c_str(), summary.Report().c_str());
     for (const std::string& path : (*job)->written_files()) {
       std::fprintf(stderr, "wrote %s\n", path.c_str());
     }

@@ -45,6 +45,14 @@ void AtomicOutputFile::Discard() {
   std::remove(TempPath(path_).c_str());
 }
 
+Status AtomicOutputFile::WriteStatus() const {
+  if (stream_ != nullptr && !stream_->good()) {
+    return DataLossError("writing '" + TempPath(path_) + "' failed (disk full, or over the file " +
+                         "size limit?); '" + path_ + "' will not be written");
+  }
+  return OkStatus();
+}
+
 Status AtomicOutputFile::Commit() {
   CHECK(stream_ != nullptr) << "AtomicOutputFile::Commit called twice for " << path_;
   stream_->flush();

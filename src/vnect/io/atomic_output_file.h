@@ -21,8 +21,13 @@ class AtomicOutputFile {
   AtomicOutputFile& operator=(AtomicOutputFile&&) noexcept;
   ~AtomicOutputFile();  // Removes the temporary file unless committed.
 
-  // Where to write. Stream errors are reported by Commit().
+  // Where to write. Stream errors are reported by Commit(), and by WriteStatus() as they happen.
   std::ostream& stream() { return *stream_; }
+
+  // An error once a write has failed (the disk is full, the file is over the size limit): a
+  // writer that checks it after each record stops at the first lost one instead of working on
+  // to a Commit() that must fail. The stream buffers, so it shows within a buffer's worth.
+  Status WriteStatus() const;
 
   // Flushes and renames the temporary file to the final path. After a failure the temporary file is
   // removed and the final path is untouched. Call at most once.

@@ -36,6 +36,9 @@ class FrameSink {
   virtual std::vector<std::string> files() const { return {}; }
   // True once the user asked, through this output, to stop (a window's q, Esc or close button).
   virtual bool quit_requested() const { return false; }
+  // Lines for the run's summary, for outputs with something to say (what a network output sent
+  // and dropped); none for files.
+  virtual std::vector<std::string> report() const { return {}; }
 };
 
 }  // namespace vnect

@@ -11,7 +11,7 @@ StatusOr<std::unique_ptr<JsonlSink>> JsonlSink::Open(const std::string& path) {
 
 Status JsonlSink::Write(const FrameResult& result) {
   WritePoseLine(result.pose, file_.stream());
-  return OkStatus();
+  return file_.WriteStatus().WithContext("--json");
 }
 
 Status JsonlSink::Finish() {

@@ -34,6 +34,14 @@ std::vector<std::string> SinkList::files() const {
   return files;
 }
 
+std::vector<std::string> SinkList::report() const {
+  std::vector<std::string> lines;
+  for (const auto& sink : sinks_) {
+    for (std::string& line : sink->report()) lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
 bool SinkList::quit_requested() const {
   for (const auto& sink : sinks_) {
     if (sink->quit_requested()) return true;

@@ -19,6 +19,7 @@ class SinkList : public FrameSink {
   Status Finish() override;
   std::vector<std::string> files() const override;
   bool quit_requested() const override;
+  std::vector<std::string> report() const override;
 
  private:
   std::vector<std::unique_ptr<FrameSink>> sinks_;

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "vnect/output/frame_sink.h"
 #include "vnect/stream/vmc_sender.h"
@@ -16,6 +18,11 @@ class VmcSink : public FrameSink {
 
   Status Write(const FrameResult& result) override;
   Status Finish() override { return OkStatus(); }
+  // Frames sent, and sends that failed (counted, not fatal: UDP has no receiver to wait for).
+  std::vector<std::string> report() const override {
+    return {"vmc: " + std::to_string(sender_->frames_sent()) + " frames sent, " +
+            std::to_string(sender_->send_failures()) + " failed sends"};
+  }
 
  private:
   explicit VmcSink(std::unique_ptr<VmcSender> sender) : sender_(std::move(sender)) {}

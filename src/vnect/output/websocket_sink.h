@@ -15,6 +15,8 @@ class WebSocketSink : public FrameSink {
 
   Status Write(const FrameResult& result) override;
   Status Finish() override { return OkStatus(); }
+  // Clients served, messages sent and dropped for slow clients.
+  std::vector<std::string> report() const override { return {server_->stats().Report()}; }
 
  private:
   explicit WebSocketSink(std::unique_ptr<WebSocketServer> server) : server_(std::move(server)) {}

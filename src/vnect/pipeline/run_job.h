@@ -59,13 +59,19 @@ class RunJob {
   // output. On an error the outputs that did not fail hold the frames done (written_files() lists
   // them); a run in which no frame was processed leaves no file.
   Status Run(const Observer& observer, PipelineSummary* summary);
-  // Thread-safe and async-signal-safe.
-  void RequestStop() { pipeline_->RequestStop(); }
+  // Thread-safe and async-signal-safe: the frames in flight are finished, a source waiting to
+  // reconnect gives up, and Run() finishes the outputs and returns OK.
+  void RequestStop() {
+    pipeline_->RequestStop();
+    source_->Cancel();
+  }
 
   const FrameSource& source() const { return *source_; }
   std::string regressor_name() const { return pipeline_->regressor().name(); }
   // The output files, once Run() has finished them.
   std::vector<std::string> written_files() const { return outputs_->files(); }
+  // The outputs' lines for the summary (network outputs: sent and dropped).
+  std::vector<std::string> outputs_report() const { return outputs_->report(); }
 
  private:
   RunJob() = default;

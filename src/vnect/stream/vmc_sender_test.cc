@@ -197,5 +197,26 @@ TEST(VmcSender, OscdumpReceivesRootAndEveryBoneOfTheGivenSkeleton) {
   EXPECT_NE(dump.find(expected_z), std::string::npos) << expected_z << "\n" << dump;
 }
 
+TEST(VmcSender, AnUnreachableOrSilentReceiverNeverHoldsUpTheSender) {
+  const Skeleton skeleton = CalibratedLikeSkeleton();
+  std::mt19937 rng(5);
+  const SkeletonPose pose = RandomPose(skeleton, rng);
+  // 192.0.2.1 is TEST-NET-1 (RFC 5737, routed nowhere); a loopback port nobody listens on answers
+  // with ICMP "port unreachable", which fails later sends on some systems.
+  for (const VmcSenderOptions& options :
+       {VmcSenderOptions{.host = "192.0.2.1", .port = 39539},
+        VmcSenderOptions{.host = "127.0.0.1", .port = FreeUdpPort()}}) {
+    auto sender = VmcSender::Create(options);
+    ASSERT_TRUE(sender.ok()) << sender.status().ToString();
+    constexpr int kFrames = 300;  // 10 s of a 30 frames/s run.
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < kFrames; ++i) (*sender)->Send(pose, skeleton, UnityFromCamera());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 1.0) << options.host << ": " << kFrames << " frames took " << seconds << " s";
+    EXPECT_EQ((*sender)->frames_sent() + (*sender)->send_failures(), kFrames) << options.host;
+  }
+}
+
 }  // namespace
 }  // namespace vnect

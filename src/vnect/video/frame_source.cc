@@ -70,6 +70,49 @@ int64_t SteadyMicros() {
       .count();
 }
 
+// How long a stream may go without a packet before it counts as stalled (OpenCV's default is
+// 30 s, long enough for a user to think the program hung), and how long connecting may take.
+constexpr int kStreamReadTimeoutMs = 5000;
+constexpr int kStreamOpenTimeoutMs = 10000;
+
+// Pauses between reconnection attempts: from the first, doubling up to the last.
+constexpr std::chrono::milliseconds kFirstReconnectPause{250};
+constexpr std::chrono::milliseconds kLongestReconnectPause{8000};
+
+// Opens a video file, camera or URL; the errors say what to check.
+StatusOr<cv::VideoCapture> OpenCaptureDevice(InputKind kind, const std::string& input) {
+  cv::VideoCapture capture;
+  if (kind == InputKind::kCamera) {
+    std::string device = "/dev/video" + input;
+    if (!fs::exists(device)) {
+      return NotFoundError("camera " + input + " not found: " + device +
+                           " does not exist (is a camera plugged in? `ls /dev/video*`)");
+    }
+    if (!capture.open(std::stoi(input), cv::CAP_V4L2)) {
+      return UnavailableError("camera " + input + " (" + device +
+                              ") cannot be opened: in use, or no permission (group 'video')");
+    }
+  } else if (kind == InputKind::kStream) {
+    const std::vector<int> params = {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, kStreamOpenTimeoutMs,
+                                     cv::CAP_PROP_READ_TIMEOUT_MSEC, kStreamReadTimeoutMs};
+    if (!capture.open(input, cv::CAP_FFMPEG, params)) {
+      return UnavailableError("cannot open stream '" + input +
+                              "': the server does not answer or the URL is wrong");
+    }
+  } else {
+    std::error_code ec;
+    if (!fs::exists(input, ec)) return NotFoundError("input '" + input + "' does not exist");
+    if (!fs::is_regular_file(input, ec)) {
+      return InvalidArgumentError("input '" + input + "' is not a regular file");
+    }
+    if (!capture.open(input, cv::CAP_FFMPEG)) {
+      return InvalidArgumentError("'" + input +
+                                  "' is not a video OpenCV can decode (nor an image file)");
+    }
+  }
+  return capture;
+}
+
 // A video file, camera or URL through cv::VideoCapture.
 class CaptureSource : public FrameSource {
  public:
@@ -92,10 +135,14 @@ class CaptureSource : public FrameSource {
  protected:
   StatusOr<bool> Decode(cv::Mat& bgr, std::optional<int64_t>& source_timestamp_us) override {
     cv::Mat image;
-    // The end of a file; for a camera or stream, the device or server stopped (unplugged, the
-    // sender quit): the run ends normally with what it has (Prime() reports a source that never
-    // delivers a frame).
-    if (!capture_.read(image) || image.empty()) return false;
+    // The end of a file (FrameSource checks it against the container's count); for a camera or
+    // stream, the device or server stopped (unplugged, the sender quit, the network dropped or
+    // stalled for kStreamReadTimeoutMs).
+    bool got = capture_.read(image) && !image.empty();
+    while (!got && captures_live() && options_.reconnect && Reconnect()) {
+      got = capture_.read(image) && !image.empty();
+    }
+    if (!got) return false;
     if (captures_live()) {
       // Cameras and streams: the time the frame arrived, on the steady clock.
       if (!clock_origin_us_) clock_origin_us_ = SteadyMicros();
@@ -112,8 +159,40 @@ class CaptureSource : public FrameSource {
   StatusOr<bool> Skip() override { return capture_.grab(); }
 
  private:
+  // Pauses (growing with each failed attempt), then reopens the device or URL. False once
+  // Cancel() was called; true when it opened (its first read may still fail: then call again).
+  bool Reconnect() {
+    capture_.release();
+    while (!cancelled()) {
+      LOG(WARNING) << description_ << " stopped delivering frames; reconnecting in "
+                   << reconnect_pause_.count() << " ms";
+      if (!SleepUnlessCancelled(reconnect_pause_)) return false;
+      reconnect_pause_ = std::min(reconnect_pause_ * 2, kLongestReconnectPause);
+      StatusOr<cv::VideoCapture> reopened = OpenCaptureDevice(kind_, description_);
+      if (reopened.ok()) {
+        capture_ = std::move(*reopened);
+        reconnect_pause_ = kFirstReconnectPause;
+        ++reconnects_;
+        LOG(WARNING) << description_ << " reconnected";
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // False when Cancel() cut the pause short.
+  bool SleepUnlessCancelled(std::chrono::milliseconds pause) {
+    constexpr std::chrono::milliseconds kPoll{50};
+    for (auto slept = std::chrono::milliseconds(0); slept < pause; slept += kPoll) {
+      if (cancelled()) return false;
+      std::this_thread::sleep_for(kPoll);
+    }
+    return !cancelled();
+  }
+
   cv::VideoCapture capture_;
   std::optional<int64_t> clock_origin_us_;
+  std::chrono::milliseconds reconnect_pause_ = kFirstReconnectPause;
 };
 
 // Still images from a folder, a glob or a single file, timestamped at options.fallback_fps.
@@ -188,33 +267,7 @@ StatusOr<std::vector<std::string>> ExpandGlob(const std::string& pattern) {
 StatusOr<std::unique_ptr<FrameSource>> OpenCapture(InputKind kind, const std::string& input,
                                                     const FrameSourceOptions& options,
                                                     int64_t* container_frames) {
-  cv::VideoCapture capture;
-  if (kind == InputKind::kCamera) {
-    std::string device = "/dev/video" + input;
-    if (!fs::exists(device)) {
-      return NotFoundError("camera " + input + " not found: " + device +
-                           " does not exist (is a camera plugged in? `ls /dev/video*`)");
-    }
-    if (!capture.open(std::stoi(input), cv::CAP_V4L2)) {
-      return UnavailableError("camera " + input + " (" + device +
-                              ") cannot be opened: in use, or no permission (group 'video')");
-    }
-  } else if (kind == InputKind::kStream) {
-    if (!capture.open(input, cv::CAP_FFMPEG)) {
-      return UnavailableError("cannot open stream '" + input +
-                              "': the server does not answer or the URL is wrong");
-    }
-  } else {
-    std::error_code ec;
-    if (!fs::exists(input, ec)) return NotFoundError("input '" + input + "' does not exist");
-    if (!fs::is_regular_file(input, ec)) {
-      return InvalidArgumentError("input '" + input + "' is not a regular file");
-    }
-    if (!capture.open(input, cv::CAP_FFMPEG)) {
-      return InvalidArgumentError("'" + input +
-                                  "' is not a video OpenCV can decode (nor an image file)");
-    }
-  }
+  VNECT_ASSIGN_OR_RETURN(cv::VideoCapture capture, OpenCaptureDevice(kind, input));
   auto source = std::make_unique<CaptureSource>(kind, input, options, std::move(capture));
   *container_frames = source->ContainerFrames();
   return std::unique_ptr<FrameSource>(std::move(source));
@@ -261,7 +314,10 @@ StatusOr<std::optional<Frame>> FrameSource::DecodeFrame() {
   Frame frame;
   std::optional<int64_t> source_timestamp_us;
   VNECT_ASSIGN_OR_RETURN(bool got, Decode(frame.bgr, source_timestamp_us));
-  if (!got) return std::optional<Frame>();
+  if (!got) {
+    VNECT_RETURN_IF_ERROR(CheckEndOfStream());
+    return std::optional<Frame>();
+  }
   frame.index = next_index_++;
   const double period_us = 1e6 / fps_;
   int64_t timestamp_us = source_timestamp_us.value_or(std::llround(frame.index * period_us));
@@ -275,7 +331,38 @@ StatusOr<std::optional<Frame>> FrameSource::DecodeFrame() {
   return std::optional<Frame>(std::move(frame));
 }
 
+Status FrameSource::CheckEndOfStream() const {
+  // Before the first frame Prime() says the source has none; Cancel() asked for the end.
+  if (next_index_ == 0 || cancelled()) return OkStatus();
+  const std::string frames_read =
+      "frames " + std::to_string(options_.start_frame) + "-" + std::to_string(next_index_ - 1);
+  if (kind_ == InputKind::kCamera) {
+    return UnavailableError("camera " + description_ + " stopped delivering frames at frame " +
+                            std::to_string(next_index_) + " (unplugged?) after " + frames_read +
+                            "; --reconnect waits for it to come back");
+  }
+  if (kind_ == InputKind::kStream) {
+    return UnavailableError("stream '" + description_ + "' stopped delivering frames at frame " +
+                            std::to_string(next_index_) + " (the sender stopped, or the network " +
+                            "dropped or stalled) after " + frames_read +
+                            "; --reconnect waits for it to come back");
+  }
+  // A container's count is exact when it states one (MP4, MOV) and estimated from the duration
+  // otherwise (MKV, WebM), where it may overshoot by a frame.
+  constexpr int64_t kEstimatedCountSlack = 1;
+  if (kind_ == InputKind::kVideoFile && container_frames_ > 0 &&
+      next_index_ + kEstimatedCountSlack < container_frames_) {
+    return DataLossError("'" + description_ + "' cannot be decoded from frame " +
+                         std::to_string(next_index_) + " on, though its container states " +
+                         std::to_string(container_frames_) +
+                         " frames: the file is truncated or corrupt there (" + frames_read +
+                         " were read)");
+  }
+  return OkStatus();
+}
+
 Status FrameSource::Prime(int64_t source_frames) {
+  container_frames_ = source_frames;
   for (int64_t i = 0; i < options_.start_frame; ++i) {
     VNECT_ASSIGN_OR_RETURN(bool skipped, Skip());
     if (!skipped) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -41,6 +42,11 @@ struct FrameSourceOptions {
   // that falls behind drops frames as with a camera. For replaying a recording into live outputs
   // (VMC, WebSocket) as if it were filmed now. Cameras and streams are live anyway.
   bool realtime = false;
+  // Cameras and streams: when the device or server stops delivering frames (unplugged, the sender
+  // quit, the network dropped or stalled), reopen it with a growing pause (0.25 s doubling to 8 s)
+  // until it answers again or Cancel() is called (--reconnect). Without it that loss ends the
+  // stream with an error.
+  bool reconnect = false;
 
   Status Validate() const;
 };
@@ -52,9 +58,18 @@ class FrameSource {
  public:
   virtual ~FrameSource() = default;
 
-  // The next frame, std::nullopt at the end of the stream (after max_frames, or when a camera or
-  // stream stops delivering), or an error (an image of a sequence that does not decode).
+  // The next frame, std::nullopt at the end of the stream (after max_frames, at a file's end, or
+  // after Cancel()), or an error naming the frame: an image of a sequence that does not decode; a
+  // video that ends before the frame count its container states (truncated, or corrupt from
+  // there: kDataLoss); a camera or stream that stopped delivering, without `reconnect`
+  // (kUnavailable).
   StatusOr<std::optional<Frame>> Next();
+
+  // Thread-safe and async-signal-safe: a source waiting to reconnect gives up, and the stream ends
+  // (Next() returns std::nullopt) instead of reporting the loss.
+  void Cancel() { cancelled_.store(true); }
+  // Times a camera or stream was reopened after it stopped delivering (with `reconnect`).
+  int64_t reconnects() const { return reconnects_; }
 
   // Live sources (cameras, URLs, and files played with `realtime`) produce frames on their own
   // clock: a consumer that falls behind must drop frames. Other files and image sequences wait
@@ -85,6 +100,7 @@ class FrameSource {
 
   // Cameras and streams: frames arrive on the device's clock and are timestamped on arrival.
   bool captures_live() const { return kind_ == InputKind::kCamera || kind_ == InputKind::kStream; }
+  bool cancelled() const { return cancelled_.load(); }
 
   InputKind kind_;
   std::string description_;
@@ -92,6 +108,7 @@ class FrameSource {
   cv::Size frame_size_;
   double fps_ = 0.0;
   int64_t expected_frames_ = -1;
+  int64_t reconnects_ = 0;
 
  private:
   friend StatusOr<std::unique_ptr<FrameSource>> OpenFrameSource(const std::string&,
@@ -101,12 +118,18 @@ class FrameSource {
   int64_t returned_ = 0;         // Frames Next() has returned.
   int64_t last_timestamp_us_ = -1;
   std::optional<int64_t> first_source_timestamp_us_;
+  // Frames the file's container states (Prime()'s source_frames), -1 when unknown.
+  int64_t container_frames_ = -1;
+  std::atomic<bool> cancelled_{false};
 
   // For `realtime`: the steady-clock time (µs) at which the first frame was returned, and its
   // timestamp.
   std::optional<std::pair<int64_t, int64_t>> realtime_origin_us_;
 
   StatusOr<std::optional<Frame>> DecodeFrame();
+  // Why Decode() ran out before the stream's end may be taken as normal: the error for a file
+  // shorter than its container says, or a live source that stopped; OK for a normal end.
+  Status CheckEndOfStream() const;
   // For `realtime`: sleeps until the frame with this timestamp is due.
   void WaitUntilDue(int64_t timestamp_us);
 };

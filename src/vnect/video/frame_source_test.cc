@@ -121,6 +121,67 @@ TEST(FrameSource, StartPastTheEndIsAnError) {
   EXPECT_NE(source.status().message().find("--start"), std::string::npos);
 }
 
+// The shared video (208 frames, its index at the start) cut after `keep_bytes` bytes.
+std::string TruncatedCopy(const fs::path& dir, size_t keep_bytes) {
+  std::ifstream in(kVideo, std::ios::binary);
+  std::string bytes(keep_bytes, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(keep_bytes));
+  const std::string path = (dir / "truncated.mp4").string();
+  std::ofstream(path, std::ios::binary).write(bytes.data(), in.gcount());
+  return path;
+}
+
+TEST(FrameSource, TruncatedVideoIsDataLossNamingTheFrameAfterTheLastGoodOne) {
+  const std::string path = TruncatedCopy(TempDir("truncated"), 700'000);  // About half.
+  auto source = OpenFrameSource(path, {});
+  ASSERT_TRUE(source.ok()) << source.status().ToString();
+  EXPECT_EQ((*source)->expected_frames(), 208) << "the container still states every frame";
+  int64_t frames = 0;
+  Status end;
+  while (true) {
+    auto next = (*source)->Next();
+    if (!next.ok()) {
+      end = next.status();
+      break;
+    }
+    if (!next->has_value()) break;
+    EXPECT_EQ((**next).index, frames);
+    ++frames;
+  }
+  EXPECT_GT(frames, 50);
+  EXPECT_LT(frames, 208);
+  ASSERT_EQ(end.code(), StatusCode::kDataLoss) << end.ToString();
+  EXPECT_NE(end.message().find("from frame " + std::to_string(frames) + " on"), std::string::npos)
+      << end.message();
+  EXPECT_NE(end.message().find("208"), std::string::npos) << end.message();
+}
+
+TEST(FrameSource, MaxFramesBeforeATruncationEndsNormally) {
+  FrameSourceOptions options;
+  options.max_frames = 20;
+  auto source = OpenFrameSource(TruncatedCopy(TempDir("truncated_max"), 700'000), options);
+  ASSERT_TRUE(source.ok()) << source.status().ToString();
+  EXPECT_EQ(ReadAll(**source).size(), 20u);
+}
+
+TEST(FrameSource, CompleteVideosOfEveryContainerEndWithoutAnError) {
+  // MKV states no frame count (OpenCV estimates it from the duration); AVI and MP4 do.
+  const fs::path dir = TempDir("containers");
+  for (const auto& [name, fourcc] : {std::pair{"clip.mkv", cv::VideoWriter::fourcc('m', 'p', '4', 'v')},
+                                     std::pair{"clip.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')},
+                                     std::pair{"clip.mp4", cv::VideoWriter::fourcc('m', 'p', '4', 'v')}}) {
+    const std::string path = (dir / name).string();
+    {
+      cv::VideoWriter writer(path, cv::CAP_FFMPEG, fourcc, 25, cv::Size(64, 48));
+      ASSERT_TRUE(writer.isOpened()) << path;
+      for (int i = 0; i < 50; ++i) writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(i, 2 * i, 3 * i)));
+    }
+    auto source = OpenFrameSource(path, {});
+    ASSERT_TRUE(source.ok()) << source.status().ToString();
+    EXPECT_EQ(ReadAll(**source).size(), 50u) << path;  // ReadAll fails on an error.
+  }
+}
+
 TEST(FrameSource, ImageGlobGivesSortedFramesAtTheFallbackRate) {
   FrameSourceOptions options;
   options.fallback_fps = 10.0;

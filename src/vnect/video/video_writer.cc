@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
@@ -23,6 +24,14 @@ StatusOr<int> FourccFor(const fs::path& path) {
   if (ext == ".avi") return cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
   return InvalidArgumentError("video output '" + path.string() +
                               "': unknown extension (use .mp4, .mov, .mkv or .avi)");
+}
+
+// True when `path` opens as a video with `frames` frames (within one).
+bool HoldsFrames(const std::string& path, int64_t frames) {
+  cv::VideoCapture written(path, cv::CAP_FFMPEG);
+  if (!written.isOpened()) return false;
+  const double count = written.get(cv::CAP_PROP_FRAME_COUNT);
+  return std::isfinite(count) && std::abs(count - static_cast<double>(frames)) <= 1.0;
 }
 
 }  // namespace
@@ -85,6 +94,14 @@ Status VideoFileWriter::Finish() {
   CHECK(!finished_) << "Finish() called twice";
   writer_.release();
   std::error_code ec;
+  // cv::VideoWriter reports no write error; a full disk shows in the file it left: an MP4 whose
+  // index could not be written does not open, another container counts fewer frames (a count
+  // estimated from the duration, as in MKV, may be one off).
+  if (!HoldsFrames(temp_path_, frames_written_)) {
+    fs::remove(temp_path_, ec);
+    return DataLossError("writing the video '" + temp_path_ + "' failed (disk full, or over the " +
+                         "file size limit?); '" + path_ + "' was not written");
+  }
   fs::rename(temp_path_, path_, ec);
   if (ec) {
     fs::remove(temp_path_, ec);
