@@ -5,7 +5,8 @@
 # at the end, the pipeline's summary (frames, drops, the output stage's p50/p99) and the
 # WebSocket server's sent/dropped counts.
 # Usage: scripts/soak_live.sh [DURATION_S (default 1800)] [OUT_DIR (default: a fresh temp dir)]
-# Needs a built build/apps/vnect/vnect.
+# Needs a built build/apps/vnect/vnect. NO_CLIENTS=1: the same run with no client (the baseline
+# for the output stage's times).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 DURATION_S=${1:-1800}
@@ -30,11 +31,14 @@ for _ in $(seq 300); do
   python3 -c "import socket; socket.create_connection(('127.0.0.1', $PORT), 1)" 2>/dev/null && break
   sleep 0.2
 done
-python3 "$ROOT/scripts/soak_clients.py" slow 127.0.0.1 "$PORT" "$OUT/slow_client.log" &
-PIDS+=("$!")
-python3 "$ROOT/scripts/soak_clients.py" reconnecting 127.0.0.1 "$PORT" "$RECONNECT_EVERY_S" \
-  "$OUT/reconnecting_client.log" &
-PIDS+=("$!")
+touch "$OUT/slow_client.log" "$OUT/reconnecting_client.log"
+if [ -z "${NO_CLIENTS:-}" ]; then
+  python3 "$ROOT/scripts/soak_clients.py" slow 127.0.0.1 "$PORT" "$OUT/slow_client.log" &
+  PIDS+=("$!")
+  python3 "$ROOT/scripts/soak_clients.py" reconnecting 127.0.0.1 "$PORT" "$RECONNECT_EVERY_S" \
+    "$OUT/reconnecting_client.log" &
+  PIDS+=("$!")
+fi
 
 echo "elapsed_s rss_kb" > "$OUT/rss.txt"
 start=$SECONDS

@@ -181,6 +181,10 @@ int RunRun(int argc, char** argv) {
   if (websocket_port >= 0) {
     options.outputs.websocket = WebSocketServerOptions{.host = websocket_host, .port = websocket_port};
   }
+  // From here on a signal stops the run rather than killing the process: Create() already makes the
+  // outputs' temporaries, which a killed process would leave behind.
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
   auto job = RunJob::Create(options);
   if (!job.ok()) {
     std::fprintf(stderr, "vnect run: %s\n", job.status().ToString().c_str());
@@ -193,8 +197,8 @@ int RunRun(int argc, char** argv) {
   }
   ProgressLine progress(!quiet && ::isatty(STDERR_FILENO), (*job)->source().expected_frames());
   g_running_job.store(job->get());
-  std::signal(SIGINT, OnInterrupt);
-  std::signal(SIGTERM, OnInterrupt);
+  // A signal during Create() (loading the networks) had no job to stop.
+  if (g_stop_signal.load() != 0) (*job)->RequestStop();
   PipelineSummary summary;
   Status status = (*job)->Run(
       [&](const FrameResult&, const PipelineSummary& so_far) {
