@@ -119,7 +119,11 @@ class FakeSource : public FrameSource {
 
  protected:
   StatusOr<bool> Decode(cv::Mat& bgr, std::optional<int64_t>&) override {
-    if (next_ >= static_cast<int64_t>(person_.size())) return false;
+    if (next_ >= static_cast<int64_t>(person_.size())) {
+      // A live source that stops delivering is a loss (FrameSource::Next); here the user stopped it.
+      if (captures_live()) Cancel();
+      return false;
+    }
     bgr = FrameShowing(person_[next_++]);
     return true;
   }
