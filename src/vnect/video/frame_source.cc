@@ -334,22 +334,21 @@ StatusOr<std::optional<Frame>> FrameSource::DecodeFrame() {
 Status FrameSource::CheckEndOfStream() const {
   // Before the first frame Prime() says the source has none; Cancel() asked for the end.
   if (next_index_ == 0 || cancelled()) return OkStatus();
-  const std::string frames_read =
-      "frames " + std::to_string(options_.start_frame) + "-" + std::to_string(next_index_ - 1);
   if (kind_ == InputKind::kCamera) {
     return UnavailableError("camera " + description_ + " stopped delivering frames at frame " +
-                            std::to_string(next_index_) + " (unplugged?) after " + frames_read +
-                            "; --reconnect waits for it to come back");
+                            std::to_string(next_index_) +
+                            " (unplugged?); --reconnect waits for it to come back");
   }
   if (kind_ == InputKind::kStream) {
     return UnavailableError("stream '" + description_ + "' stopped delivering frames at frame " +
                             std::to_string(next_index_) + " (the sender stopped, or the network " +
-                            "dropped or stalled) after " + frames_read +
-                            "; --reconnect waits for it to come back");
+                            "dropped or stalled); --reconnect waits for it to come back");
   }
   // A container's count is exact when it states one (MP4, MOV) and estimated from the duration
   // otherwise (MKV, WebM), where it may overshoot by a frame.
   constexpr int64_t kEstimatedCountSlack = 1;
+  const std::string frames_read =
+      "frames " + std::to_string(options_.start_frame) + "-" + std::to_string(next_index_ - 1);
   if (kind_ == InputKind::kVideoFile && container_frames_ > 0 &&
       next_index_ + kEstimatedCountSlack < container_frames_) {
     return DataLossError("'" + description_ + "' cannot be decoded from frame " +
