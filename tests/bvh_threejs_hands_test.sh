@@ -6,11 +6,7 @@
 set -euo pipefail
 TEST=$1
 JS=$2
-if [ ! -d "$JS/node_modules/three" ]; then
-  echo "SKIPPED: $JS/node_modules is missing; run 'npm ci' in tools/js (scripts/setup.sh does)"
-  exit 77
-fi
-command -v node >/dev/null || { echo "SKIPPED: node is not installed"; exit 77; }
+source "$(dirname "$0")/require_threejs.sh"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 VNECT_HAND_BVH_DIR="$WORK" "$TEST" --gtest_filter=HandSkeleton.FitsKnownFingerRotationsAndWritesThemToBvh

@@ -6,11 +6,7 @@ set -euo pipefail
 VNECT=$1
 DATA=$2
 JS=$3
-if [ ! -d "$JS/node_modules/three" ]; then
-  echo "SKIPPED: $JS/node_modules is missing; run 'npm ci' in tools/js (scripts/setup.sh does)"
-  exit 77
-fi
-command -v node >/dev/null || { echo "SKIPPED: node is not installed"; exit 77; }
+source "$(dirname "$0")/require_threejs.sh"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 "$VNECT" synth --bvh "$DATA/bvh/bandai_namco/dataset-1_walk_normal_001.bvh" \

@@ -1,8 +1,7 @@
 // Imports a BVH with three.js's BVHLoader, the way web viewers do, and fails on any console error
 // or warning, or when the bone, track or frame counts are not what vnect writes.
 // Usage: node check_bvh.mjs FILE.bvh EXPECTED_JOINTS EXPECTED_FRAMES
-import { readFileSync } from 'node:fs';
-import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import { parseBvhStrictly } from './parse_bvh_strictly.mjs';
 
 const [file, jointsArg, framesArg] = process.argv.slice(2);
 if (!file || !jointsArg || !framesArg) {
@@ -12,21 +11,7 @@ if (!file || !jointsArg || !framesArg) {
 const expectedJoints = Number(jointsArg);
 const expectedFrames = Number(framesArg);
 
-const problems = [];
-for (const level of ['error', 'warn']) {
-  const original = console[level];
-  console[level] = (...args) => {
-    problems.push(`console.${level}: ${args.join(' ')}`);
-    original(...args);
-  };
-}
-
-let result;
-try {
-  result = new BVHLoader().parse(readFileSync(file, 'utf8'));
-} catch (e) {
-  problems.push(`parse threw: ${e}`);
-}
+const { result, problems } = parseBvhStrictly(file);
 if (result) {
   const joints = result.skeleton.bones.filter((b) => b.name !== 'ENDSITE');
   if (joints.length !== expectedJoints) {

@@ -4,9 +4,8 @@
 // the grid (y = 0) must be at least MIN_FRACTION.
 // Usage: node check_bvh_floor.mjs FILE.bvh MIN_FRACTION [TOLERANCE_CM=3]
 // Exit 0 = holds, 1 = it does not (the measured share is printed either way), 2 = usage.
-import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
-import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import { parseBvhStrictly } from './parse_bvh_strictly.mjs';
 
 const [file, fractionArg, toleranceArg] = process.argv.slice(2);
 if (!file || !fractionArg) {
@@ -17,7 +16,11 @@ const minFraction = Number(fractionArg);
 const toleranceCm = toleranceArg === undefined ? 3 : Number(toleranceArg);
 const FEET = ['r_ankle', 'r_toe', 'l_ankle', 'l_toe'];
 
-const result = new BVHLoader().parse(readFileSync(file, 'utf8'));
+const { result, problems } = parseBvhStrictly(file);
+if (!result || problems.length > 0) {
+  console.log(`FAIL ${file}: ${problems.join('; ')}`);
+  process.exit(1);
+}
 const scene = new THREE.Group();
 scene.add(result.skeleton.bones[0]);
 const feet = FEET.map(name => result.skeleton.bones.find(b => b.name === name));

@@ -5,7 +5,7 @@
 // EXPECTED.json: {"frames": N, "joints": {"name": [x, y, z], ...}} (every joint of the file).
 import { readFileSync } from 'node:fs';
 import { Quaternion, Vector3 } from 'three';
-import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import { parseBvhStrictly } from './parse_bvh_strictly.mjs';
 
 const [file, expectedFile, toleranceArg] = process.argv.slice(2);
 if (!file || !expectedFile || !toleranceArg) {
@@ -15,21 +15,7 @@ if (!file || !expectedFile || !toleranceArg) {
 const expected = JSON.parse(readFileSync(expectedFile, 'utf8'));
 const tolerance = Number(toleranceArg);
 
-const problems = [];
-for (const level of ['error', 'warn']) {
-  const original = console[level];
-  console[level] = (...args) => {
-    problems.push(`console.${level}: ${args.join(' ')}`);
-    original(...args);
-  };
-}
-
-let result;
-try {
-  result = new BVHLoader().parse(readFileSync(file, 'utf8'));
-} catch (e) {
-  problems.push(`parse threw: ${e}`);
-}
+const { result, problems } = parseBvhStrictly(file);
 let worst = 0;
 if (result) {
   const bones = new Map(result.skeleton.bones.filter((b) => b.name !== 'ENDSITE').map((b) => [b.name, b]));

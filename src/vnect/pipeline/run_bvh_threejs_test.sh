@@ -12,11 +12,7 @@ set -euo pipefail
 VNECT=$1
 DATA=$2
 JS=$3
-if [ ! -d "$JS/node_modules/three" ] || [ ! -f "$JS/check_bvh.mjs" ]; then
-  echo "SKIPPED: $JS/node_modules is missing; run 'npm ci' in tools/js (scripts/setup.sh does)"
-  exit 77
-fi
-command -v node >/dev/null || { echo "SKIPPED: node is not installed"; exit 77; }
+source "$(dirname "$0")/../../../tests/require_threejs.sh"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 "$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --json "$WORK/poses.jsonl" \
