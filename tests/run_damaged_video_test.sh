@@ -7,7 +7,6 @@ set -euo pipefail
 VNECT=$1
 DATA=$2
 source "$(dirname "$0")/script_test_lib.sh"
-CHECK="$(dirname "$0")/check_run_outputs.py"
 VIDEO="$DATA/video/single_person_white_bg.mp4"  # 1.39 MB, 208 frames, its index at the start.
 
 # Cut after 700 kB: the index still states 208 frames.
@@ -30,10 +29,7 @@ for damaged in truncated corrupt; do
   [ "$frame" -gt 50 ] && [ "$frame" -lt 208 ] || fail "$damaged video: damage at frame $frame?"
   grep -q "wrote $out/motion.bvh with the $frame frames before the error" "$WORK/$damaged.log" ||
     fail "$damaged video: the message does not list the BVH written"
-  held=$(python3 "$CHECK" --json "$out/poses.jsonl" --bvh "$out/motion.bvh" \
-    --overlay "$out/overlay.mp4" --frames "$frame") || { echo "$held"; fail "$damaged outputs"; }
-  leftovers=$(ls -A "$out" | grep -v -x -e poses.jsonl -e motion.bvh -e overlay.mp4 || true)
-  [ -z "$leftovers" ] || fail "$damaged video: temporaries left: $leftovers"
+  expect_outputs_hold "$out" "$frame" "$damaged video"
   echo "$damaged video: stopped at frame $frame with exit 1; the outputs hold frames 0-$((frame - 1))"
 done
 echo "PASSED"

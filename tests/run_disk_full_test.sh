@@ -9,7 +9,6 @@ set -euo pipefail
 VNECT=$1
 DATA=$2
 source "$(dirname "$0")/script_test_lib.sh"
-CHECK="$(dirname "$0")/check_run_outputs.py"
 VIDEO="$DATA/video/single_person_white_bg.mp4"
 
 # run_limited KBYTES LOG ARGS...: `vnect run` with files limited to KBYTES kB.

@@ -8,7 +8,6 @@ set -euo pipefail
 VNECT=$1
 DATA=$2
 source "$(dirname "$0")/script_test_lib.sh"
-CHECK="$(dirname "$0")/check_run_outputs.py"
 loop_video "$DATA/video/single_person_white_bg.mp4" 4 "$WORK/long.mp4"  # 832 frames.
 
 for signal in INT TERM; do
@@ -31,10 +30,7 @@ for signal in INT TERM; do
   frames=$(sed -n "s/^vnect run: stopped by SIG$signal after \([0-9]*\) frames$/\1/p" "$WORK/$signal.log")
   [ -n "$frames" ] || fail "SIG$signal: no 'stopped by' message"
   [ "$frames" -ge 30 ] && [ "$frames" -lt 832 ] || fail "SIG$signal: stopped after $frames frames?"
-  held=$(python3 "$CHECK" --json "$out/poses.jsonl" --bvh "$out/motion.bvh" \
-    --overlay "$out/overlay.mp4" --frames "$frames") || { echo "$held"; fail "SIG$signal outputs"; }
-  leftovers=$(ls -A "$out" | grep -v -x -e poses.jsonl -e motion.bvh -e overlay.mp4 || true)
-  [ -z "$leftovers" ] || fail "SIG$signal: temporaries left: $leftovers"
+  expect_outputs_hold "$out" "$frames" "SIG$signal"
   echo "SIG$signal: stopped after $frames frames, exit 0, every output holds them"
 done
 echo "PASSED"

@@ -11,7 +11,6 @@ set -euo pipefail
 VNECT=$1
 DATA=$2
 source "$(dirname "$0")/script_test_lib.sh"
-CHECK="$(dirname "$0")/check_run_outputs.py"
 loop_video "$DATA/video/single_person_white_bg.mp4" 8 "$WORK/long.mp4"  # 55 s.
 PORT=$(free_port tcp)
 URL="http://127.0.0.1:$PORT/feed.mjpg"

@@ -38,3 +38,17 @@ interrupt_and_expect_clean_exit() {
   wait "$1" || status=$?
   [ "$status" -eq 0 ] || { cat "$2"; fail "vnect run exited $status after SIGINT"; }
 }
+
+# Reads the outputs of a run back (tests/check_run_outputs.py): pose lines parse, the BVH's frame
+# count matches its motion lines, the overlay decodes.
+CHECK="$(dirname "${BASH_SOURCE[0]}")/check_run_outputs.py"
+
+# expect_outputs_hold DIR FRAMES LABEL: DIR holds exactly poses.jsonl, motion.bvh and overlay.mp4
+# (no temporary left), each with FRAMES frames.
+expect_outputs_hold() {
+  local held leftovers
+  held=$(python3 "$CHECK" --json "$1/poses.jsonl" --bvh "$1/motion.bvh" --overlay "$1/overlay.mp4" \
+    --frames "$2") || { echo "$held"; fail "$3: outputs"; }
+  leftovers=$(ls -A "$1" | grep -v -x -e poses.jsonl -e motion.bvh -e overlay.mp4 || true)
+  [ -z "$leftovers" ] || fail "$3: temporaries left: $leftovers"
+}
