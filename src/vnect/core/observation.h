@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "vnect/core/hands.h"
 #include "vnect/core/joints.h"
 
 namespace vnect {
@@ -27,6 +28,7 @@ struct Observation {
   Keypoints2D keypoints_2d{};
   // Root-relative, pelvis at 0, axes aligned with the camera (x right, y down, z forward), mm.
   Joints3D joints_3d_mm{};
+  Hands hands;  // The person's hand landmarks when the hand path ran (issue 9); else empty.
 };
 
 // An axis-aligned box in image pixels.

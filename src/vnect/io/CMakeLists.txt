@@ -3,6 +3,7 @@ vnect_module(io
     atomic_output_file.cc
     bvh_reader.cc
     bvh_writer.cc
+    hands_json.cc
     jsonl.cc
     mocap_clip.cc
     observation_jsonl.cc
@@ -14,6 +15,7 @@ vnect_test(io_test
     atomic_output_file_test.cc
     bvh_reader_test.cc
     bvh_writer_test.cc
+    hands_json_test.cc
     mocap_clip_test.cc
     observation_jsonl_test.cc
     pose_jsonl_test.cc

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "vnect/core/hands.h"
 #include "vnect/core/observation.h"
 
 namespace vnect {
@@ -33,6 +34,7 @@ struct PersonEstimate {
   // The landmarks mapped onto the 21 joints (core/joints.h): what the back end fits.
   Keypoints2D keypoints_2d{};  // Image pixels of the full frame, confidence in [0, 1].
   Joints3D joints_3d_mm{};     // Root-relative (pelvis at 0), camera-aligned axes, mm.
+  Hands hands;                 // The hand path's landmarks (issue 9); empty without --hands.
 };
 
 }  // namespace vnect
