@@ -294,6 +294,117 @@ TEST(ConcatenationOp, RunsOnHostBetweenXnnpackSubgraphs) {
   EXPECT_LE(WorstDifference(b, /*num_threads=*/2), kAccumulateTolerance);
 }
 
+TEST(FullyConnectedOp, MatchesWithAndWithoutBiasOnRowsOfAnyRank) {
+  for (bool bias : {true, false}) {
+    for (std::vector<int> in_shape : {std::vector<int>{1, 96}, std::vector<int>{3, 96},
+                                      std::vector<int>{1, 2, 2, 96}}) {
+      GraphBuilder b;
+      const int x = b.Input(in_shape);
+      std::vector<int> inputs = {x, b.Constant({20, 96})};
+      if (bias) inputs.push_back(b.Constant({20}));
+      const int rows = static_cast<int>(b.graph().tensors[x].num_elements() / 96);
+      const int y = b.Intermediate({rows, 20});
+      b.AddOp(OpType::kFullyConnected, inputs, y).activation =
+          bias ? Activation::kRelu6 : Activation::kNone;
+      b.Output(y);
+      EXPECT_LE(WorstDifference(b), kAccumulateTolerance)
+          << ShapeString(in_shape) << (bias ? " with" : " without") << " bias";
+    }
+  }
+}
+
+TEST(FullyConnectedOp, ComputesRowsTimesWeights) {
+  GraphBuilder b;
+  const int x = b.Input({1, 2});
+  const int w = b.Constant({2, 2});
+  const int bias = b.Constant({2});
+  const int y = b.Intermediate({1, 2});
+  b.AddOp(OpType::kFullyConnected, {x, w, bias}, y);
+  b.Output(y);
+  b.graph().tensors[w].data = {1.0f, 2.0f, 3.0f, 4.0f};  // Row o holds output o's weights.
+  b.graph().tensors[bias].data = {0.5f, -1.0f};
+  std::unique_ptr<Executor> reference = CreateReferenceExecutor(b.graph());
+  reference->buffer(x)[0] = 1.0f;
+  reference->buffer(x)[1] = 10.0f;
+  ASSERT_TRUE(reference->Invoke().ok());
+  EXPECT_FLOAT_EQ(reference->buffer(y)[0], 1.0f + 20.0f + 0.5f);
+  EXPECT_FLOAT_EQ(reference->buffer(y)[1], 3.0f + 40.0f - 1.0f);
+}
+
+TEST(MeanOp, SpatialMeanMatchesToBothOutputShapes) {
+  for (std::vector<int> out_shape : {std::vector<int>{2, 24}, std::vector<int>{2, 1, 1, 24}}) {
+    GraphBuilder b;
+    const int x = b.Input({2, 7, 5, 24});
+    const int y = b.Intermediate(out_shape);
+    b.AddOp(OpType::kMean, {x}, y);
+    b.Output(y);
+    EXPECT_LE(WorstDifference(b), 1e-6f) << ShapeString(out_shape);
+  }
+  GraphBuilder b;
+  const int x = b.Input({1, 1, 2, 1});
+  const int y = b.Intermediate({1, 1});
+  b.AddOp(OpType::kMean, {x}, y);
+  b.Output(y);
+  std::unique_ptr<Executor> reference = CreateReferenceExecutor(b.graph());
+  reference->buffer(x)[0] = 1.0f;
+  reference->buffer(x)[1] = 4.0f;
+  ASSERT_TRUE(reference->Invoke().ok());
+  EXPECT_FLOAT_EQ(reference->buffer(y)[0], 2.5f);
+}
+
+TEST(PreluOp, MatchesWithPerChannelAlpha) {
+  GraphBuilder b;
+  const int x = b.Input({1, 6, 5, 8});
+  const int alpha = b.Constant({1, 1, 8});
+  const int y = b.Intermediate({1, 6, 5, 8});
+  b.AddOp(OpType::kPrelu, {x, alpha}, y);
+  b.Output(y);
+  EXPECT_LE(WorstDifference(b), 1e-7f);
+  std::unique_ptr<Executor> reference = CreateReferenceExecutor(b.graph());
+  for (int i = 0; i < 6 * 5 * 8; ++i) reference->buffer(x)[i] = i % 2 ? 2.0f : -2.0f;
+  ASSERT_TRUE(reference->Invoke().ok());
+  EXPECT_FLOAT_EQ(reference->buffer(y)[0], -2.0f * b.graph().tensors[alpha].data[0]);
+  EXPECT_FLOAT_EQ(reference->buffer(y)[1], 2.0f);
+}
+
+TEST(StridedSliceOp, RunsOnHostAndPicksTheStridedElements) {
+  // conv -> slice (channels 0..3 and every 2nd row) -> conv: the host op between two subgraphs.
+  GraphBuilder b;
+  const int x = b.Input({1, 6, 4, 3});
+  const int c1 = b.Intermediate({1, 6, 4, 8});
+  b.AddOp(OpType::kConv2D, {x, b.Constant({8, 1, 1, 3}), b.Constant({8})}, c1);
+  const int sliced = b.Intermediate({1, 3, 4, 4});
+  Op& slice = b.AddOp(OpType::kStridedSlice, {c1}, sliced);
+  slice.slice_begin = {0, 1, 0, 2};
+  slice.slice_stride = {1, 2, 1, 1};
+  const int c2 = b.Intermediate({1, 3, 4, 2});
+  b.AddOp(OpType::kConv2D, {sliced, b.Constant({2, 1, 1, 4}), b.Constant({2})}, c2);
+  b.Output(c2);
+  EXPECT_LE(WorstDifference(b), kAccumulateTolerance);
+
+  GraphBuilder s;
+  const int in = s.Input({1, 4, 1, 6});
+  const int out = s.Intermediate({1, 2, 1, 2});
+  Op& op = s.AddOp(OpType::kStridedSlice, {in}, out);
+  op.slice_begin = {0, 1, 0, 3};
+  op.slice_stride = {1, 2, 1, 2};
+  s.Output(out);
+  ASSERT_TRUE(ValidateGraph(s.graph()).ok());
+  std::unique_ptr<Executor> reference = CreateReferenceExecutor(s.graph());
+  for (int i = 0; i < 24; ++i) reference->buffer(in)[i] = static_cast<float>(i);
+  ASSERT_TRUE(reference->Invoke().ok());
+  // Rows 1 and 3, channels 3 and 5: elements 6 * row + channel.
+  EXPECT_EQ(reference->buffer(out)[0], 9.0f);
+  EXPECT_EQ(reference->buffer(out)[1], 11.0f);
+  EXPECT_EQ(reference->buffer(out)[2], 21.0f);
+  EXPECT_EQ(reference->buffer(out)[3], 23.0f);
+
+  op.slice_begin = {0, 1, 0, 4};  // Channel 4 + 2 = 6 leaves the tensor.
+  const Status status = ValidateGraph(s.graph());
+  EXPECT_EQ(status.code(), StatusCode::kDataLoss);
+  EXPECT_NE(status.message().find("STRIDED_SLICE"), std::string::npos) << status.message();
+}
+
 TEST(XnnpackExecutor, RunsAGraphWithAnUnusedOpOutput) {
   // A valid graph may compute a tensor nobody reads; XNNPACK must still get memory for it.
   GraphBuilder b;

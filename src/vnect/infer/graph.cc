@@ -42,7 +42,7 @@ class OpChecker {
       return Error("has " + std::to_string(op_.outputs.size()) + " outputs, expected 1");
     }
     for (size_t i = 0; i < op_.inputs.size(); ++i) {
-      if (op_.inputs[i] == -1 && i == 2 && IsConvolution()) continue;  // Absent bias.
+      if (op_.inputs[i] == -1 && i == 2 && HasBias()) continue;  // Absent bias.
       if (op_.inputs[i] < 0) return Error("input " + std::to_string(i) + " is absent");
     }
     return OkStatus();
@@ -82,11 +82,16 @@ class OpChecker {
   bool IsConvolution() const {
     return op_.type == OpType::kConv2D || op_.type == OpType::kDepthwiseConv2D;
   }
+  bool HasBias() const { return IsConvolution() || op_.type == OpType::kFullyConnected; }
 
   Status Check() const;
 
  private:
   Status CheckConvolution() const;
+  Status CheckFullyConnected() const;
+  Status CheckMean() const;
+  Status CheckPrelu() const;
+  Status CheckStridedSlice() const;
   Status CheckWindow(int input_h, int input_w, int filter_h, int filter_w, int dilation_h,
                      int dilation_w, std::vector<int>* output) const;
 
@@ -144,6 +149,71 @@ Status OpChecker::CheckConvolution() const {
   VNECT_RETURN_IF_ERROR(
       CheckWindow(x[1], x[2], w[1], w[2], op_.dilation_h, op_.dilation_w, &expected));
   return OutputShape(expected);
+}
+
+Status OpChecker::CheckFullyConnected() const {
+  VNECT_RETURN_IF_ERROR(Arity(2, 3));
+  VNECT_RETURN_IF_ERROR(Rank(1, 2));
+  VNECT_RETURN_IF_ERROR(Constant(1));
+  const std::vector<int>& x = In(0).shape;
+  const std::vector<int>& w = In(1).shape;
+  if (x.empty() || x.back() != w[1]) {
+    return Error("weights " + ShapeString(w) + " do not match input " + ShapeString(x));
+  }
+  if (op_.inputs.size() == 3 && op_.inputs[2] >= 0) {
+    VNECT_RETURN_IF_ERROR(Constant(2));
+    if (In(2).shape != std::vector<int>{w[0]}) {
+      return Error("bias has shape " + ShapeString(In(2).shape) + ", expected [" +
+                   std::to_string(w[0]) + "]");
+    }
+  }
+  return OutputShape({static_cast<int>(In(0).num_elements() / w[1]), w[0]});
+}
+
+Status OpChecker::CheckMean() const {
+  VNECT_RETURN_IF_ERROR(Arity(1, 1));
+  VNECT_RETURN_IF_ERROR(Rank(0, 4));
+  const std::vector<int>& x = In(0).shape;
+  if (Out().shape == std::vector<int>{x[0], 1, 1, x[3]}) return OkStatus();
+  return OutputShape({x[0], x[3]});
+}
+
+Status OpChecker::CheckPrelu() const {
+  VNECT_RETURN_IF_ERROR(Arity(2, 2));
+  VNECT_RETURN_IF_ERROR(Rank(0, 4));
+  VNECT_RETURN_IF_ERROR(Constant(1));
+  const std::vector<int>& x = In(0).shape;
+  const std::vector<int>& alpha = In(1).shape;
+  const bool per_channel =
+      !alpha.empty() && alpha.size() <= x.size() && alpha.back() == x.back() &&
+      std::all_of(alpha.begin(), alpha.end() - 1, [](int d) { return d == 1; });
+  if (!per_channel) {
+    return Error("alpha " + ShapeString(alpha) + " is not one value per channel of " +
+                 ShapeString(x));
+  }
+  return OutputShape(x);
+}
+
+Status OpChecker::CheckStridedSlice() const {
+  VNECT_RETURN_IF_ERROR(Arity(1, 1));
+  const std::vector<int>& x = In(0).shape;
+  const std::vector<int>& y = Out().shape;
+  if (op_.slice_begin.size() != x.size() || op_.slice_stride.size() != x.size() ||
+      y.size() != x.size()) {
+    return Error("slice of " + ShapeString(x) + " to " + ShapeString(y) +
+                 " does not have one begin and stride per dimension");
+  }
+  for (size_t d = 0; d < x.size(); ++d) {
+    const int begin = op_.slice_begin[d];
+    const int stride = op_.slice_stride[d];
+    if (begin < 0 || begin >= x[d] || stride < 1 || stride > kMaxWindowParameter ||
+        begin + static_cast<int64_t>(y[d] - 1) * stride >= x[d]) {
+      return Error("slice of dimension " + std::to_string(d) + " (begin " +
+                   std::to_string(begin) + ", stride " + std::to_string(stride) + ", " +
+                   std::to_string(y[d]) + " elements) leaves " + ShapeString(x));
+    }
+  }
+  return OkStatus();
 }
 
 Status OpChecker::Check() const {
@@ -244,6 +314,14 @@ Status OpChecker::Check() const {
       }
       return OutputShape(expected);
     }
+    case OpType::kFullyConnected:
+      return CheckFullyConnected();
+    case OpType::kMean:
+      return CheckMean();
+    case OpType::kPrelu:
+      return CheckPrelu();
+    case OpType::kStridedSlice:
+      return CheckStridedSlice();
   }
   return Error("unknown op type");
 }
@@ -272,6 +350,14 @@ const char* OpTypeName(OpType type) {
       return "DEPTH_TO_SPACE";
     case OpType::kConcatenation:
       return "CONCATENATION";
+    case OpType::kFullyConnected:
+      return "FULLY_CONNECTED";
+    case OpType::kMean:
+      return "MEAN";
+    case OpType::kPrelu:
+      return "PRELU";
+    case OpType::kStridedSlice:
+      return "STRIDED_SLICE";
   }
   return "?";
 }

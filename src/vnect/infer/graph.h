@@ -24,6 +24,10 @@ enum class OpType {
   kLogistic,
   kDepthToSpace,
   kConcatenation,
+  kFullyConnected,
+  kMean,
+  kPrelu,
+  kStridedSlice,
 };
 const char* OpTypeName(OpType type);
 
@@ -47,7 +51,8 @@ struct Op {
   OpType type = OpType::kAdd;
   std::vector<int> inputs;   // Tensor indices; -1 for an absent optional input (a conv's bias).
   std::vector<int> outputs;  // Tensor indices.
-  Activation activation = Activation::kNone;  // Conv, depthwise, add, max pool, concatenation.
+  Activation activation = Activation::kNone;  // Conv, depthwise, add, max pool, concatenation,
+                                              // fully connected.
   Padding padding = Padding::kValid;          // Conv, depthwise, max pool.
   int stride_h = 1, stride_w = 1;             // Conv, depthwise, max pool.
   int dilation_h = 1, dilation_w = 1;         // Conv, depthwise.
@@ -58,7 +63,15 @@ struct Op {
   bool half_pixel_centers = false;            // Resize bilinear.
   int block_size = 1;                         // Depth to space.
   int axis = 0;                               // Concatenation, normalised to [0, rank).
+  // Strided slice: output element i of dimension d is input element begin[d] + i * stride[d]
+  // (the output shape gives the count; begin normalised to [0, dim), strides >= 1).
+  std::vector<int> slice_begin, slice_stride;
 };
+// Fully connected: inputs x (any rank; rows of its last dimension), weights [outputs, inputs]
+// constant, optional bias [outputs]; output [rows, outputs].
+// Mean: the average over the spatial dimensions (1, 2) of an NHWC tensor; output [N, C] or
+// [N, 1, 1, C] (the same values either way).
+// Prelu: x where x >= 0, else alpha * x; alpha is a constant [1, ..., 1, C] per channel.
 
 struct Graph {
   std::vector<Tensor> tensors;

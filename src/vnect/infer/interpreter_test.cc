@@ -47,6 +47,14 @@ struct Tolerance {
 };
 Tolerance ToleranceFor(const std::string& model, const std::string& output) {
   if (model == "det") return {output == "Identity" ? 5e-3f : 1.4e-3f};
+  // The hand models: README's float64 agreement (9.2e-5 px, 3e-7 m, 3.1e-5 px) with room for
+  // x86's summation order; measured here 1.8e-7 m (world) over the relative term, 0 elsewhere.
+  if (model == "recrop") return {1e-3f};  // Two keypoints, px of the 256 input.
+  if (model == "hand") {
+    if (output == "Identity") return {1e-3f};    // Landmarks, px of the 224 input.
+    if (output == "Identity_3") return {1e-6f};  // World landmarks (m).
+    return {1e-6f};                              // Hand flag and handedness.
+  }
   if (output == "Identity") return {0.025f};   // Landmarks (px) and their logits.
   if (output == "Identity_1") return {5e-7f};  // Pose flag.
   // Segmentation, compared after the sigmoid; README says "about 1e-2", measured here 1.18e-2.
@@ -80,7 +88,10 @@ TEST_P(GoldenTest, MatchesTfliteRuntime) {
   ASSERT_EQ(net.inputs().size(), 1u);
   FillInput(c.input, net.input_data(0), net.inputs()[0].num_elements());
   ASSERT_TRUE(net.Invoke().ok());
-  const size_t expected_outputs = c.model == "det" ? 2 : 5;
+  const size_t expected_outputs = c.model == "det"      ? 2
+                                  : c.model == "hand"   ? 4
+                                  : c.model == "recrop" ? 1
+                                                        : 5;
   ASSERT_EQ(net.outputs().size(), expected_outputs);
   for (size_t o = 0; o < net.outputs().size(); ++o) {
     const TensorInfo& info = net.outputs()[o];
@@ -112,12 +123,15 @@ std::vector<GoldenCase> AllCases() {
        std::vector<std::pair<std::string, std::string>>{{"lite", "pose_landmark_lite.tflite"},
                                                         {"full", "pose_landmark_full.tflite"},
                                                         {"heavy", "pose_landmark_heavy.tflite"},
-                                                        {"det", "pose_detection.tflite"}}) {
+                                                        {"det", "pose_detection.tflite"},
+                                                        {"hand", "hand_landmark_full.tflite"},
+                                                        {"recrop", "hand_recrop.tflite"}}) {
     for (const std::string input : {"0.5", "ramp"}) cases.push_back({model, file, input, false});
   }
   // The reference ops end to end (slow loops: the lite landmark model and the detector only).
   cases.push_back({"lite", "pose_landmark_lite.tflite", "ramp", true});
   cases.push_back({"det", "pose_detection.tflite", "ramp", true});
+  cases.push_back({"recrop", "hand_recrop.tflite", "ramp", true});
   return cases;
 }
 
@@ -170,9 +184,11 @@ TEST_P(Float64Test, XnnpackIsAsCloseToFloat64AsTfliteIs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    LiteAndDetector, Float64Test,
+    LiteDetectorAndHands, Float64Test,
     testing::Values(std::pair<std::string, std::string>{"lite", "pose_landmark_lite.tflite"},
-                    std::pair<std::string, std::string>{"det", "pose_detection.tflite"}),
+                    std::pair<std::string, std::string>{"det", "pose_detection.tflite"},
+                    std::pair<std::string, std::string>{"hand", "hand_landmark_full.tflite"},
+                    std::pair<std::string, std::string>{"recrop", "hand_recrop.tflite"}),
     [](const auto& info) { return info.param.first; });
 
 }  // namespace

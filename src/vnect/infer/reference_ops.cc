@@ -227,6 +227,65 @@ void Concatenation(const Graph& graph, const Op& op, std::span<const T* const> i
   }
 }
 
+template <typename T>
+void FullyConnected(const Op& op, const std::vector<int>& w_shape, const std::vector<int>& out,
+                    const T* x, const T* w, const T* bias, T* y) {
+  const int rows = out[0], outputs = w_shape[0], inputs = w_shape[1];
+  for (int r = 0; r < rows; ++r) {
+    const T* row = x + static_cast<size_t>(r) * inputs;
+    for (int o = 0; o < outputs; ++o) {
+      const T* weights = w + static_cast<size_t>(o) * inputs;
+      T sum = bias ? bias[o] : 0.0f;
+      for (int i = 0; i < inputs; ++i) sum += row[i] * weights[i];
+      y[static_cast<size_t>(r) * outputs + o] = Clamp(sum, op.activation);
+    }
+  }
+}
+
+template <typename T>
+void SpatialMean(const std::vector<int>& in, const T* x, T* y) {
+  const size_t pixels = static_cast<size_t>(in[1]) * in[2];
+  const int c = in[3];
+  for (int n = 0; n < in[0]; ++n) {
+    for (int ch = 0; ch < c; ++ch) {
+      T sum = 0.0f;
+      for (size_t p = 0; p < pixels; ++p) sum += x[(n * pixels + p) * c + ch];
+      y[static_cast<size_t>(n) * c + ch] = sum / static_cast<T>(pixels);
+    }
+  }
+}
+
+template <typename T>
+void Prelu(const std::vector<int>& in, const T* x, const T* alpha, T* y) {
+  const int c = in.back();
+  size_t total = 1;
+  for (int d : in) total *= d;
+  for (size_t i = 0; i < total; ++i) y[i] = x[i] >= 0 ? x[i] : alpha[i % c] * x[i];
+}
+
+template <typename T>
+void StridedSlice(const Op& op, const std::vector<int>& in, const std::vector<int>& out,
+                  const T* x, T* y) {
+  const size_t rank = in.size();
+  std::vector<size_t> in_strides(rank, 1);
+  for (size_t d = rank; d-- > 1;) in_strides[d - 1] = in_strides[d] * in[d];
+  std::vector<int> index(rank, 0);
+  size_t total = 1;
+  for (int d : out) total *= d;
+  for (size_t i = 0; i < total; ++i) {
+    size_t source = 0;
+    for (size_t d = 0; d < rank; ++d) {
+      source += (op.slice_begin[d] + static_cast<size_t>(index[d]) * op.slice_stride[d]) *
+                in_strides[d];
+    }
+    y[i] = x[source];
+    for (size_t d = rank; d-- > 0;) {
+      if (++index[d] < out[d]) break;
+      index[d] = 0;
+    }
+  }
+}
+
 }  // namespace
 
 template <typename T>
@@ -266,6 +325,19 @@ void RunReferenceOp(const Graph& graph, const Op& op, std::span<const T* const> 
       return;
     case OpType::kConcatenation:
       Concatenation(graph, op, inputs, out, output);
+      return;
+    case OpType::kFullyConnected:
+      FullyConnected(op, graph.tensors[op.inputs[1]].shape, out, inputs[0], inputs[1],
+                     inputs.size() > 2 ? inputs[2] : nullptr, output);
+      return;
+    case OpType::kMean:
+      SpatialMean(in, inputs[0], output);
+      return;
+    case OpType::kPrelu:
+      Prelu(in, inputs[0], inputs[1], output);
+      return;
+    case OpType::kStridedSlice:
+      StridedSlice(op, in, out, inputs[0], output);
       return;
   }
   LOG(FATAL) << "unknown op type";

@@ -1,5 +1,6 @@
 #include "vnect/infer/tflite_reader.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -47,11 +48,15 @@ enum BuiltinCode : int32_t {
   kDepthwiseConv2D = 4,
   kDepthToSpace = 5,
   kDequantize = 6,
+  kFullyConnected = 9,
   kLogistic = 14,
   kMaxPool2D = 17,
   kReshape = 22,
   kResizeBilinear = 23,
   kPad = 34,
+  kMean = 40,
+  kStridedSlice = 45,
+  kPrelu = 54,
   kDensify = 124,
 };
 
@@ -61,11 +66,14 @@ enum OptionsType : uint8_t {
   kConv2DOptions = 1,
   kDepthwiseConv2DOptions = 2,
   kPool2DOptions = 5,
+  kFullyConnectedOptions = 8,
   kConcatenationOptions = 10,
   kAddOptions = 11,
   kResizeBilinearOptions = 15,
   kReshapeOptions = 17,
   kPadOptions = 22,
+  kReducerOptions = 27,
+  kStridedSliceOptions = 32,
   kDequantizeOptions = 38,
   kDepthToSpaceOptions = 94,
   kDensifyOptions = 99,
@@ -87,6 +95,8 @@ const char* BuiltinName(int32_t code) {
       return "DEPTH_TO_SPACE";
     case kDequantize:
       return "DEQUANTIZE";
+    case kFullyConnected:
+      return "FULLY_CONNECTED";
     case kLogistic:
       return "LOGISTIC";
     case kMaxPool2D:
@@ -97,6 +107,12 @@ const char* BuiltinName(int32_t code) {
       return "RESIZE_BILINEAR";
     case kPad:
       return "PAD";
+    case kMean:
+      return "MEAN";
+    case kStridedSlice:
+      return "STRIDED_SLICE";
+    case kPrelu:
+      return "PRELU";
     case kDensify:
       return "DENSIFY";
     default:
@@ -419,6 +435,8 @@ class Parser {
   // few bytes can claim a huge dense shape. Weights stored dense are bounded by the file size.
   Status CheckDecodedSize() const;
   Status LowerOptions(const FileOp& file_op, const std::string& what, Op* op);
+  Status LowerMean(const FileOp& file_op, const std::string& what, Op* op);
+  Status LowerStridedSlice(const FileOp& file_op, const std::string& what, Op* op);
 
   std::span<const uint8_t> bytes_;
   std::vector<std::span<const uint8_t>> buffers_;
@@ -590,6 +608,12 @@ Status Parser::LowerOptions(const FileOp& file_op, const std::string& what, Op* 
         return kDequantizeOptions;
       case kDensify:
         return kDensifyOptions;
+      case kFullyConnected:
+        return kFullyConnectedOptions;
+      case kMean:
+        return kReducerOptions;
+      case kStridedSlice:
+        return kStridedSliceOptions;
       default:
         return kNoOptions;
     }
@@ -662,10 +686,103 @@ Status Parser::LowerOptions(const FileOp& file_op, const std::string& what, Op* 
       VNECT_ASSIGN_OR_RETURN(op->block_size, o.Scalar<int32_t>(0, 0, what));
       break;
     }
+    case kFullyConnected: {
+      VNECT_ASSIGN_OR_RETURN(int8_t act, o.Scalar<int8_t>(0, 0, what));
+      op->activation = ToActivation(act, what, &status);
+      VNECT_ASSIGN_OR_RETURN(int8_t weights_format, o.Scalar<int8_t>(1, 0, what));
+      if (weights_format != 0) {
+        return UnimplementedError(what + ": weights format " + std::to_string(weights_format) +
+                                  " (only the default is supported)");
+      }
+      break;
+    }
     default:
       break;
   }
   return status;
+}
+
+// MEAN over the spatial dimensions of an NHWC tensor (a global average pool) is all the engine
+// runs; other reductions are refused.
+Status Parser::LowerMean(const FileOp& file_op, const std::string& what, Op* op) {
+  if (file_op.inputs.size() != 2 || file_op.inputs[0] < 0 || file_op.inputs[1] < 0) {
+    return DataLossError(what + ": expected 2 inputs");
+  }
+  const int in = file_op.inputs[0];
+  VNECT_ASSIGN_OR_RETURN(std::vector<int64_t> axes,
+                         ReadIntConstant(tensors_[file_op.inputs[1]], what + " axes"));
+  const int64_t rank = static_cast<int64_t>(tensors_[in].shape.size());
+  for (int64_t& axis : axes) {
+    if (axis < -rank || axis >= rank) {
+      return DataLossError(what + ": axis " + std::to_string(axis) + " out of range");
+    }
+    if (axis < 0) axis += rank;
+  }
+  std::sort(axes.begin(), axes.end());
+  if (rank != 4 || axes != std::vector<int64_t>{1, 2}) {
+    return UnimplementedError(what + ": only the mean over the spatial dimensions of an NHWC "
+                                     "tensor is supported");
+  }
+  op->type = OpType::kMean;
+  op->inputs = {in};
+  return OkStatus();
+}
+
+// STRIDED_SLICE with constant begin/end/strides, positive strides and at most begin/end masks.
+Status Parser::LowerStridedSlice(const FileOp& file_op, const std::string& what, Op* op) {
+  if (file_op.inputs.size() != 4) return DataLossError(what + ": expected 4 inputs");
+  for (int t : file_op.inputs) {
+    if (t < 0) return DataLossError(what + ": an input is missing");
+  }
+  const int in = file_op.inputs[0];
+  const std::vector<int>& shape = tensors_[in].shape;
+  std::vector<int64_t> begin, end, strides;
+  VNECT_ASSIGN_OR_RETURN(begin, ReadIntConstant(tensors_[file_op.inputs[1]], what + " begin"));
+  VNECT_ASSIGN_OR_RETURN(end, ReadIntConstant(tensors_[file_op.inputs[2]], what + " end"));
+  VNECT_ASSIGN_OR_RETURN(strides, ReadIntConstant(tensors_[file_op.inputs[3]], what + " strides"));
+  if (begin.size() != shape.size() || end.size() != shape.size() ||
+      strides.size() != shape.size()) {
+    return DataLossError(what + ": begin, end and strides need one value per dimension of " +
+                         ShapeString(shape));
+  }
+  int32_t masks[5] = {0, 0, 0, 0, 0};  // begin, end, ellipsis, new axis, shrink axis.
+  if (file_op.options.has_value()) {
+    for (int id = 0; id < 5; ++id) {
+      VNECT_ASSIGN_OR_RETURN(masks[id], file_op.options->Scalar<int32_t>(id, 0, what));
+    }
+    VNECT_ASSIGN_OR_RETURN(uint8_t offset, file_op.options->Scalar<uint8_t>(5, 0, what));
+    if (offset != 0) return UnimplementedError(what + ": offset slices are not supported");
+  }
+  if (masks[2] != 0 || masks[3] != 0 || masks[4] != 0) {
+    return UnimplementedError(what + ": ellipsis, new-axis and shrink-axis masks are not supported");
+  }
+  std::vector<int> expected(shape.size());
+  for (size_t d = 0; d < shape.size(); ++d) {
+    const int64_t size = shape[d];
+    if (strides[d] < 1 || strides[d] > (1 << 12)) {
+      return UnimplementedError(what + ": stride " + std::to_string(strides[d]) +
+                                " (only positive strides are supported)");
+    }
+    // TF's rules: a negative index counts from the end; both ends are clamped to the dimension.
+    auto normalise = [size](int64_t index) {
+      return std::clamp(index < 0 ? index + size : index, int64_t{0}, size);
+    };
+    const int64_t b = (masks[0] >> d) & 1 ? 0 : normalise(begin[d]);
+    const int64_t e = (masks[1] >> d) & 1 ? size : normalise(end[d]);
+    if (e <= b || b >= size) {
+      return UnimplementedError(what + ": empty slice of dimension " + std::to_string(d));
+    }
+    expected[d] = static_cast<int>((e - b + strides[d] - 1) / strides[d]);
+    op->slice_begin.push_back(static_cast<int>(b));
+    op->slice_stride.push_back(static_cast<int>(strides[d]));
+  }
+  if (tensors_[file_op.outputs[0]].shape != expected) {
+    return DataLossError(what + ": output shape " + ShapeString(tensors_[file_op.outputs[0]].shape) +
+                         " differs from the slice's " + ShapeString(expected));
+  }
+  op->type = OpType::kStridedSlice;
+  op->inputs = {in};
+  return OkStatus();
 }
 
 Status Parser::Lower(const FileOp& file_op, size_t index) {
@@ -795,6 +912,20 @@ Status Parser::Lower(const FileOp& file_op, size_t index) {
       op.inputs = {in};
       break;
     }
+    case kFullyConnected:
+      op.type = OpType::kFullyConnected;
+      op.inputs = file_op.inputs;
+      break;
+    case kPrelu:
+      op.type = OpType::kPrelu;
+      op.inputs = file_op.inputs;
+      break;
+    case kMean:
+      VNECT_RETURN_IF_ERROR(LowerMean(file_op, what, &op));
+      break;
+    case kStridedSlice:
+      VNECT_RETURN_IF_ERROR(LowerStridedSlice(file_op, what, &op));
+      break;
     default:
       return UnimplementedError(what + " is not supported");
   }

@@ -12,7 +12,9 @@ namespace vnect::infer {
 namespace {
 
 // Ops that XNNPACK's 2022-02 subgraph API lacks; they run on the host between XNNPACK subgraphs.
-bool RunsOnHost(OpType type) { return type == OpType::kConcatenation; }
+bool RunsOnHost(OpType type) {
+  return type == OpType::kConcatenation || type == OpType::kStridedSlice;
+}
 
 Status XnnStatus(xnn_status status, const std::string& what) {
   if (status == xnn_status_success) return OkStatus();
@@ -248,7 +250,44 @@ Status XnnpackExecutor::DefineOp(xnn_subgraph_t subgraph, const Op& op, size_t i
       return XnnStatus(xnn_define_sigmoid(subgraph, x, y, 0), what);
     case OpType::kDepthToSpace:
       return XnnStatus(xnn_define_depth_to_space(subgraph, x, y, op.block_size, 0), what);
+    case OpType::kFullyConnected: {
+      // Inputs of another rank are rows of their last dimension, as in TFLite.
+      const uint32_t flags = in.size() == 2 ? 0 : XNN_FLAG_TENSORFLOW_RESHAPE_2D;
+      const uint32_t bias =
+          op.inputs.size() > 2 && op.inputs[2] >= 0 ? ids[op.inputs[2]] : XNN_INVALID_VALUE_ID;
+      return XnnStatus(
+          xnn_define_fully_connected(subgraph, lo, hi, x, ids[op.inputs[1]], bias, y, flags),
+          what);
+    }
+    case OpType::kMean: {
+      // XNNPACK's global average pooling writes [N, 1, 1, C]; a [N, C] output is a reshape of it.
+      if (out.size() == 4) {
+        return XnnStatus(xnn_define_global_average_pooling_2d(subgraph, lo, hi, x, y, 0), what);
+      }
+      const size_t pooled_dims[4] = {static_cast<size_t>(in[0]), 1, 1, static_cast<size_t>(in[3])};
+      uint32_t pooled = XNN_INVALID_VALUE_ID;
+      VNECT_RETURN_IF_ERROR(XnnStatus(
+          xnn_define_tensor_value(subgraph, xnn_datatype_fp32, 4, pooled_dims, nullptr,
+                                  XNN_INVALID_VALUE_ID, 0, &pooled),
+          what + " pooled value"));
+      VNECT_RETURN_IF_ERROR(
+          XnnStatus(xnn_define_global_average_pooling_2d(subgraph, lo, hi, x, pooled, 0), what));
+      const size_t out_dims[2] = {static_cast<size_t>(out[0]), static_cast<size_t>(out[1])};
+      return XnnStatus(xnn_define_static_reshape(subgraph, 2, out_dims, pooled, y, 0), what);
+    }
+    case OpType::kPrelu: {
+      // XNNPACK wants the slope as a [C] vector; the model's [1, 1, C] holds the same values.
+      const Tensor& alpha = graph_.tensors[op.inputs[1]];
+      const size_t slope_dims[1] = {alpha.data.size()};
+      uint32_t slope = XNN_INVALID_VALUE_ID;
+      VNECT_RETURN_IF_ERROR(XnnStatus(
+          xnn_define_tensor_value(subgraph, xnn_datatype_fp32, 1, slope_dims, alpha.data.data(),
+                                  XNN_INVALID_VALUE_ID, 0, &slope),
+          what + " slope"));
+      return XnnStatus(xnn_define_prelu(subgraph, x, slope, y, 0), what);
+    }
     case OpType::kConcatenation:
+    case OpType::kStridedSlice:
       break;
   }
   return InternalError(what + " cannot run on XNNPACK");
