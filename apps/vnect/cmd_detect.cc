@@ -1,7 +1,8 @@
 // `vnect detect --image IMG [--model lite|full|heavy|vnect:DESC.json] [--json out.json]
-// [--draw out.png]`: runs the BlazePose GHUM regressor on one photo (detector every time, as
-// MediaPipe's static mode) and writes the 21 joints and the 33 landmarks (docs/blazepose.md has the
-// JSON format); with a location-map network (docs/location_map.md) the 21 joints and the box.
+// [--draw out.png] [--hands]`: runs the BlazePose GHUM regressor on one photo (detector every time,
+// as MediaPipe's static mode) and writes the 21 joints and the 33 landmarks (docs/blazepose.md has
+// the JSON format), with --hands also both hands (docs/hands.md); with a location-map network
+// (docs/location_map.md) the 21 joints and the box.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -13,10 +14,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "command_registry.h"
+#include "vnect/io/hands_json.h"
 #include "vnect/pipeline/regressor_factory.h"
 #include "vnect/regressor/blazepose/blazepose_drawing.h"
 #include "vnect/regressor/blazepose/blazepose_regressor.h"
 #include "vnect/regressor/blazepose/joint_mapping.h"
+#include "vnect/regressor/hands/hand_tracker.h"
 #include "vnect/video/overlay.h"
 
 namespace vnect::app {
@@ -90,8 +93,31 @@ nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult
   return j;
 }
 
+// MediaPipe Holistic's hand path on the person's body landmarks (static mode: no tracking).
+StatusOr<Hands> FindHands(const cv::Mat& image, const blazepose::BlazePoseOptions& options,
+                          const blazepose::BlazePoseResult& result) {
+  hands::HandModelOptions models;
+  models.model_dir = options.model_dir;
+  models.num_threads = options.num_threads;
+  hands::HandTrackerOptions tracking;
+  tracking.tracking = false;
+  VNECT_ASSIGN_OR_RETURN(auto tracker, hands::HandTracker::Create(models, tracking));
+  if (!result.detected) return Hands();
+  // What the hand path reads of the body: the landmarks' pixels and visibilities.
+  std::vector<NetworkLandmark> body(result.landmarks.size());
+  for (size_t i = 0; i < body.size(); ++i) {
+    body[i].px = Eigen::Vector2d(result.landmarks[i].x, result.landmarks[i].y);
+    body[i].visibility = result.landmarks[i].visibility;
+  }
+  return tracker->Process(image, /*track_id=*/0, body);
+}
+
+const char* HandState(const std::optional<HandObservation>& hand) {
+  return !hand ? "not looked for" : hand->tracked ? "found" : "not found";
+}
+
 Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& options,
-           const std::string& json_path, const std::string& draw_path) {
+           bool with_hands, const std::string& json_path, const std::string& draw_path) {
   VNECT_ASSIGN_OR_RETURN(const cv::Mat image, ReadImage(image_path));
   VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(options));
   VNECT_ASSIGN_OR_RETURN(const blazepose::BlazePoseResult result,
@@ -102,7 +128,16 @@ Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& opt
                                  &person.joints_3d_mm);
   }
   const PersonEstimate* found = result.detected ? &person : nullptr;
-  if (!json_path.empty()) VNECT_RETURN_IF_ERROR(WriteJson(ResultJson(image, result, found), json_path));
+  // Loaded before anything is written, so that a missing hand model leaves no output behind.
+  std::optional<Hands> hands;
+  if (with_hands) {
+    VNECT_ASSIGN_OR_RETURN(hands, FindHands(image, options, result));
+  }
+  if (!json_path.empty()) {
+    nlohmann::json j = ResultJson(image, result, found);
+    if (hands) j["hands"] = jsonl::HandsToJson(*hands);
+    VNECT_RETURN_IF_ERROR(WriteJson(j, json_path));
+  }
   if (!draw_path.empty()) {
     VNECT_RETURN_IF_ERROR(
         WriteDrawing(blazepose::DrawBlazePose(image, result, person.keypoints_2d), draw_path));
@@ -113,6 +148,9 @@ Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& opt
                 result.pose_presence, image.cols, image.rows);
   } else {
     std::printf("%s: no person found\n", image_path.c_str());
+  }
+  if (hands) {
+    std::printf("hands: left %s, right %s\n", HandState(hands->left), HandState(hands->right));
   }
   return OkStatus();
 }
@@ -170,16 +208,20 @@ int RunDetect(int argc, char** argv) {
                  "or the checkout's models/)")
       ->capture_default_str();
   app.add_option("--threads", options.num_threads, "inference threads")->capture_default_str();
+  bool with_hands = false;
+  app.add_flag("--hands", with_hands,
+               "also find both hands (MediaPipe Holistic's hand path; BlazePose models only)");
   CLI11_PARSE(app, argc, argv);
 
   Status status;
   if (model_name.rfind("vnect:", 0) == 0) {
     const RegressorFactoryOptions factory_options{.model_dir = options.model_dir,
-                                                  .num_threads = options.num_threads};
+                                                  .num_threads = options.num_threads,
+                                                  .hands = with_hands};
     status = RunLocationMap(image_path, model_name, factory_options, json_path, draw_path);
   } else if (auto model = blazepose::LandmarkModelFromName(model_name); model.has_value()) {
     options.model = *model;
-    status = Run(image_path, options, json_path, draw_path);
+    status = Run(image_path, options, with_hands, json_path, draw_path);
   } else {
     status = InvalidArgumentError("--model '" + model_name +
                                   "': expected lite, full, heavy or vnect:DESC.json");

@@ -89,6 +89,9 @@ int RunRun(int argc, char** argv) {
                  "source tree's models/)");
   app.add_option("--threads", options.regressor.num_threads, "inference threads")
       ->capture_default_str();
+  app.add_flag("--hands", options.regressor.hands,
+               "also find the hands (MediaPipe Holistic's hand path: 21 landmarks per hand in the "
+               "pose lines; BlazePose models only)");
   auto* camera = app.add_option("--camera", options.camera_path,
                                 "OpenCV calibration YAML/XML (camera_matrix, image size; "
                                 "optional floor: a known floor)");

@@ -195,6 +195,84 @@ TEST(ParseTfliteModel, EveryOpModelDecodesWeightsAndRunsAlikeOnBothBackends) {
   }
 }
 
+// The ops MediaPipe's hand models add: PRELU → STRIDED_SLICE → MEAN → FULLY_CONNECTED.
+TestModel HandOpsModel() {
+  TestModel m;
+  const int x = m.AddTensor({"input", {1, 4, 4, 2}});
+  const int alpha =
+      m.AddTensor({"alpha", {1, 1, 2}, 0, m.AddBuffer(std::vector<float>{0.25f, -0.5f})});
+  const int prelu = m.AddTensor({"prelu", {1, 4, 4, 2}});
+  auto ints = [&](const char* name, std::vector<int32_t> values) {
+    return m.AddTensor({name, {static_cast<int>(values.size())}, 2, m.AddBuffer(values)});
+  };
+  const int begin = ints("begin", {0, 1, 0, 0});
+  const int end = ints("end", {1, 4, 4, 1});
+  const int strides = ints("strides", {1, 2, 1, 1});
+  const int sliced = m.AddTensor({"sliced", {1, 2, 4, 1}});
+  const int axes = ints("axes", {1, 2});
+  const int mean = m.AddTensor({"mean", {1, 1}});
+  const int w = m.AddTensor({"fc_w", {3, 1}, 0, m.AddBuffer(std::vector<float>{1.0f, -2.0f, 3.0f})});
+  const int b = m.AddTensor({"fc_b", {3}, 0, m.AddBuffer(std::vector<float>{0.5f, 0.0f, -0.5f})});
+  const int out = m.AddTensor({"output", {1, 3}});
+  m.inputs = {x};
+  m.outputs = {out};
+  m.ops = {
+      {54, {x, alpha}, {prelu}, 0, {}},                            // PRELU
+      {45, {prelu, begin, end, strides}, {sliced}, 32, {{0, 4, 0}}},  // STRIDED_SLICE
+      {40, {sliced, axes}, {mean}, 27, {{0, 1, 0}}},               // MEAN, keep_dims false
+      {9, {mean, w, b}, {out}, 8, {{0, 1, 0}}},                    // FULLY_CONNECTED
+  };
+  return m;
+}
+
+TEST(ParseTfliteModel, HandModelOpsComputeAsSpecifiedOnBothBackends) {
+  const std::vector<uint8_t> bytes = HandOpsModel().Build();
+  auto model = ParseTfliteModel(bytes);
+  ASSERT_TRUE(model.ok()) << model.status().ToString();
+  const Graph& graph = model->graph;
+  ASSERT_EQ(graph.ops.size(), 4u);
+  EXPECT_EQ(graph.ops[1].slice_begin, (std::vector<int>{0, 1, 0, 0}));
+  EXPECT_EQ(graph.ops[1].slice_stride, (std::vector<int>{1, 2, 1, 1}));
+  std::unique_ptr<Executor> reference = CreateReferenceExecutor(graph);
+  auto xnnpack = CreateXnnpackExecutor(graph, 1);
+  ASSERT_TRUE(xnnpack.ok()) << xnnpack.status().ToString();
+  // Input value of (row, column, channel) = row − 2 for channel 0: rows 1 and 3 are sliced,
+  // giving −1 (PReLU 0.25 → −0.25) and +1; their mean is 0.375.
+  for (int i = 0; i < 32; ++i) {
+    const float v = static_cast<float>(i / 8) - 2.0f;
+    reference->buffer(graph.inputs[0])[i] = v;
+    (*xnnpack)->buffer(graph.inputs[0])[i] = v;
+  }
+  ASSERT_TRUE(reference->Invoke().ok());
+  ASSERT_TRUE((*xnnpack)->Invoke().ok());
+  const int out = graph.outputs[0];
+  const float expected[3] = {0.375f + 0.5f, -0.75f, 1.125f - 0.5f};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FLOAT_EQ(reference->buffer(out)[i], expected[i]) << i;
+    EXPECT_NEAR((*xnnpack)->buffer(out)[i], expected[i], 1e-6f) << i;
+  }
+}
+
+TEST(ParseTfliteModel, RefusesHandOpVariantsItDoesNotRun) {
+  TestModel m = HandOpsModel();
+  m.ops[1].options = {{4, 4, 1}};  // shrink_axis_mask
+  ExpectRejected(m, StatusCode::kUnimplemented, "shrink-axis");
+  m = HandOpsModel();
+  m.tensors[TensorNamed(m, "sliced")].shape = {1, 3, 4, 1};
+  ExpectRejected(m, StatusCode::kDataLoss, "differs from the slice's [1,2,4,1]");
+  m = HandOpsModel();
+  m.buffers[m.tensors[TensorNamed(m, "axes")].buffer] = m.buffers[m.AddBuffer(std::vector<int32_t>{3, 3})];
+  ExpectRejected(m, StatusCode::kUnimplemented, "spatial dimensions");
+  m = HandOpsModel();
+  m.tensors[TensorNamed(m, "fc_w")].shape = {1, 3};
+  m.buffers[m.tensors[TensorNamed(m, "fc_w")].buffer] =
+      m.buffers[m.AddBuffer(std::vector<float>{1.0f, 2.0f, 3.0f})];
+  ExpectRejected(m, StatusCode::kDataLoss, "FULLY_CONNECTED");
+  m = HandOpsModel();
+  m.tensors[TensorNamed(m, "alpha")].shape = {2, 1, 1};
+  ExpectRejected(m, StatusCode::kDataLoss, "not one value per channel");
+}
+
 TEST(ParseTfliteModel, EveryTruncationOfASmallModelIsDataLoss) {
   const std::vector<uint8_t> bytes = EveryOpModel().Build();
   for (size_t length = 0; length < bytes.size(); ++length) {

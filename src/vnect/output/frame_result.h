@@ -16,6 +16,7 @@ namespace vnect {
 struct StageTimes {
   int64_t decode_us = 0;     // FrameSource::Next(): decoding (and, live, waiting for the camera).
   int64_t regressor_us = 0;  // PoseRegressor::Process(): person localisation + CNN.
+  int64_t hands_us = 0;      // Of regressor_us: the hand path (--hands), everyone's hands.
   int64_t back_end_us = 0;   // PoseBackEnd::Process(): filters, retarget, fit, filter; everyone's.
   // The sinks' output writing, and the time from the start of decoding to the end of it. Known only
   // once every sink has written the frame: sinks see 0; the pipeline's observer and summary see
@@ -47,6 +48,8 @@ struct FrameResult {
   std::shared_ptr<const Skeleton> new_person_skeleton;
   // The camera of the fit (intrinsics and lens distortion), shared by everyone. Set in every frame.
   std::shared_ptr<const PinholeCamera> camera;
+  // The regressor ran the hand path (--hands): every person's estimate.hands is as it found them.
+  bool hand_path = false;
   StageTimes times;
 };
 

@@ -1,6 +1,5 @@
 #include "vnect/output/jsonl_sink.h"
 
-#include "vnect/io/pose_jsonl.h"
 #include "vnect/output/single_person.h"
 
 namespace vnect {
@@ -11,7 +10,7 @@ StatusOr<std::unique_ptr<JsonlSink>> JsonlSink::Open(const std::string& path) {
 }
 
 Status JsonlSink::Write(const FrameResult& result) {
-  WritePoseLine(SinglePersonPose(result), file_.stream());
+  file_.stream() << SinglePersonPoseLine(result).dump() << '\n';
   return file_.WriteStatus().WithContext("--json");
 }
 

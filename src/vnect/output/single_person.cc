@@ -1,5 +1,8 @@
 #include "vnect/output/single_person.h"
 
+#include "vnect/io/hands_json.h"
+#include "vnect/io/pose_jsonl.h"
+
 namespace vnect {
 
 const PersonResult* SinglePerson(const FrameResult& result) {
@@ -13,6 +16,15 @@ SkeletonPose SinglePersonPose(const FrameResult& result) {
   nobody.timestamp_us = result.frame.timestamp_us;
   nobody.state = TrackingState::kUntracked;
   return nobody;
+}
+
+nlohmann::json SinglePersonPoseLine(const FrameResult& result) {
+  const SkeletonPose pose = SinglePersonPose(result);
+  nlohmann::json line = PoseToJson(pose);
+  if (result.hand_path && pose.state != TrackingState::kUntracked) {
+    line["hands"] = jsonl::HandsToJson(SinglePerson(result)->estimate.hands);
+  }
+  return line;
 }
 
 }  // namespace vnect

@@ -1,6 +1,5 @@
 #include "vnect/output/websocket_sink.h"
 
-#include "vnect/io/pose_jsonl.h"
 #include "vnect/output/single_person.h"
 
 namespace vnect {
@@ -12,7 +11,7 @@ StatusOr<std::unique_ptr<WebSocketSink>> WebSocketSink::Open(
 }
 
 Status WebSocketSink::Write(const FrameResult& result) {
-  server_->Broadcast([&] { return PoseToJson(SinglePersonPose(result)).dump(); });
+  server_->Broadcast([&] { return SinglePersonPoseLine(result).dump(); });
   return OkStatus();
 }
 

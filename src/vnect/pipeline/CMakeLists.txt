@@ -3,7 +3,7 @@ vnect_module(pipeline
   SOURCES cnn_tracker_options.cc frame_processor.cc latency_stats.cc pipeline.cc regressor_factory.cc
           run_job.cc
   PUBLIC_DEPS vnect_core vnect_video vnect_regressor vnect_output vnect_fitting vnect_geometry
-              vnect_blazepose vnect_location_map Threads::Threads)
+              vnect_blazepose vnect_hands vnect_location_map Threads::Threads)
 target_compile_definitions(vnect_pipeline PRIVATE VNECT_DEFAULT_MODEL_DIR="${VNECT_MODEL_DIR}")
 
 vnect_test(pipeline_test

@@ -47,6 +47,9 @@ Status FrameProcessor::Process(FrameResult& result) {
   VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> estimates,
                          regressor_->Process(frame.bgr, frame.timestamp_us));
   result.times.regressor_us = watch.ElapsedMicros();
+  const std::optional<int64_t> hands_us = regressor_->last_hands_us();
+  result.hand_path = hands_us.has_value();
+  result.times.hands_us = hands_us.value_or(0);
   result.times.back_end_us = 0;
   result.people.clear();
   result.people.reserve(estimates.size());
@@ -91,6 +94,7 @@ Status FrameProcessor::Fit(const Frame& frame, Track& track, PersonResult& perso
   observation.image_size = Eigen::Vector2i(frame.bgr.cols, frame.bgr.rows);
   observation.keypoints_2d = estimate.keypoints_2d;
   observation.joints_3d_mm = estimate.joints_3d_mm;
+  observation.hands = estimate.hands;
   Stopwatch watch;
   VNECT_ASSIGN_OR_RETURN(person.pose, track.back_end->Process(observation));
   back_end_us += watch.ElapsedMicros();

@@ -43,6 +43,7 @@ struct BackEndLog {
   struct One {
     std::vector<int64_t> frames;
     std::vector<Keypoints2D> keypoints;
+    std::vector<Hands> hands;
     Eigen::Vector2i image_size = Eigen::Vector2i::Zero();
     int resets = 0;
   };
@@ -59,6 +60,7 @@ class RecordingBackEnd : public PoseBackEnd {
     BackEndLog::One& mine = log_->made[ordinal_];
     mine.frames.push_back(observation.frame);
     mine.keypoints.push_back(observation.keypoints_2d);
+    mine.hands.push_back(observation.hands);
     mine.image_size = observation.image_size;
     if (observation.frame == log_->recalibrate_at_frame) skeleton_ = *Skeleton::Default(1900.0);
     SkeletonPose pose;
@@ -245,6 +247,25 @@ TEST_F(FrameProcessorTest, ASkeletonIsANewObjectExactlyWhenItChanged) {
     EXPECT_NEAR(skeletons[i]->HeightMm(), i < 3 ? 1600.0 : 1900.0, 1e-6) << i;
     if (i > 0) EXPECT_EQ(skeletons[i] == skeletons[i - 1], i != 3) << i;
   }
+}
+
+// A person's hands (--hands) reach their back end in the observation; a regressor without a hand
+// path marks the frame so (no "hands" in the pose lines).
+TEST_F(FrameProcessorTest, HandsReachTheBackEnd) {
+  PersonEstimate person = Person(0, true);
+  person.hands.left = HandObservation();
+  person.hands.left->landmarks_px[8] = Eigen::Vector3d(100, 200, -3);
+  person.hands.left->tracked = true;
+  Start({{person}});
+  const FrameResult result = Next();
+  EXPECT_FALSE(result.hand_path);
+  ASSERT_EQ(log_.made.size(), 1u);
+  ASSERT_EQ(log_.made[0].hands.size(), 1u);
+  const Hands& seen = log_.made[0].hands[0];
+  ASSERT_TRUE(seen.left.has_value());
+  EXPECT_FALSE(seen.right.has_value());
+  EXPECT_EQ(seen.left->landmarks_px[8], Eigen::Vector3d(100, 200, -3));
+  EXPECT_TRUE(seen.left->tracked);
 }
 
 TEST(FrameProcessor, ABackEndThatCannotBeMadeFailsAtCreate) {

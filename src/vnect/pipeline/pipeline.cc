@@ -109,6 +109,7 @@ std::string PipelineSummary::Report() const {
   out += "  stage        p50 ms   p99 ms  mean ms\n";
   AppendStageLine(out, "decode", decode);
   AppendStageLine(out, "cnn", regressor);
+  if (hands.count() > 0) AppendStageLine(out, "hands", hands);  // Part of cnn.
   AppendStageLine(out, "back end", back_end);
   AppendStageLine(out, "output", sink);
   AppendStageLine(out, "latency", latency);
@@ -204,6 +205,7 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
     summary->losses = item->losses;
     summary->decode.Add(result.times.decode_us);
     summary->regressor.Add(result.times.regressor_us);
+    if (result.hand_path) summary->hands.Add(result.times.hands_us);
     if (tracked) summary->back_end.Add(result.times.back_end_us);
     summary->sink.Add(result.times.sink_us);
     summary->latency.Add(result.times.latency_us);

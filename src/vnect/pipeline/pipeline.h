@@ -32,7 +32,7 @@ struct PipelineSummary {
   int64_t dropped_frames = 0;  // Live sources: decoded but skipped because the CNN was behind.
   int64_t losses = 0;          // Times a person was lost after being tracked.
   int64_t wall_us = 0;         // From the first decode to the last sink call.
-  LatencyStats decode, regressor, back_end, sink, latency;
+  LatencyStats decode, regressor, hands, back_end, sink, latency;  // hands: --hands only.
 
   double frames_per_second() const { return wall_us > 0 ? frames * 1e6 / wall_us : 0.0; }
   // Multi-line text: counts, throughput, per-stage p50/p99.

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "vnect/regressor/blazepose/blazepose_regressor.h"
+#include "vnect/regressor/hands/hands_regressor.h"
 #include "vnect/regressor/location_map/location_map_regressor.h"
 
 namespace vnect {
@@ -47,6 +48,10 @@ StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& 
   VNECT_RETURN_IF_ERROR(options.Validate());
   VNECT_ASSIGN_OR_RETURN(RegressorSpec parsed, ParseRegressorSpec(spec));
   if (parsed.kind == RegressorSpec::Kind::kLocationMap) {
+    if (options.hands) {
+      return InvalidArgumentError("--hands needs a BlazePose model (lite, full or heavy): the hand "
+                                  "regions come from BlazePose's wrist, pinky and index landmarks");
+    }
     return location_map::CreateLocationMapRegressor(parsed.description_path);
   }
   blazepose::BlazePoseOptions blazepose_options;
@@ -54,7 +59,13 @@ StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& 
   blazepose_options.model_dir = options.model_dir.empty() ? DefaultModelDir() : options.model_dir;
   blazepose_options.num_threads = options.num_threads;
   VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(blazepose_options));
-  return std::unique_ptr<PoseRegressor>(std::move(regressor));
+  if (!options.hands) return std::unique_ptr<PoseRegressor>(std::move(regressor));
+  hands::HandModelOptions hand_models;
+  hand_models.model_dir = blazepose_options.model_dir;
+  hand_models.num_threads = options.num_threads;
+  VNECT_ASSIGN_OR_RETURN(auto tracker, hands::HandTracker::Create(hand_models, {}));
+  return std::unique_ptr<PoseRegressor>(
+      std::make_unique<hands::HandsRegressor>(std::move(regressor), std::move(tracker)));
 }
 
 }  // namespace vnect

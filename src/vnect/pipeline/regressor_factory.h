@@ -25,6 +25,9 @@ struct RegressorFactoryOptions {
   std::string model_dir;
   // Inference threads per network, >= 1.
   int num_threads = 1;
+  // MediaPipe Holistic's hand path on top of the body (--hands; BlazePose models only): every
+  // person gets their hands (PersonEstimate::hands). Needs the two hand models in model_dir.
+  bool hands = false;
 
   Status Validate() const;
 };

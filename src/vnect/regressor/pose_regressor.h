@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ class PoseRegressor {
 
   // Human-readable name ("blazepose-full", "vnect:model.json") for summaries.
   virtual std::string name() const = 0;
+
+  // Microseconds the last Process() spent on the hand path (`--hands`; a part of its whole time);
+  // none for a regressor without one (whose people's PersonEstimate::hands stay empty).
+  virtual std::optional<int64_t> last_hands_us() const { return std::nullopt; }
 };
 
 }  // namespace vnect

@@ -19,6 +19,7 @@
 namespace vnect::blazepose {
 namespace {
 
+using testing::FfmpegFrames;
 using testing::kModelNames;
 using testing::ReadReference;
 using testing::ReferenceDir;
@@ -184,29 +185,6 @@ TEST_P(BlazePoseReference, PhotosMatchMediaPipe) {
   }
   EXPECT_EQ(files, 6);
 }
-
-// Reads the video's frames as the reference's makers decoded them: with the ffmpeg tool, which
-// converts YUV to RGB with the stream's own BT.709 matrix. (OpenCV's VideoCapture uses BT.601
-// whatever the stream says; see VideoFramesFromOpenCvDifferOnlyByTheColourMatrix.)
-class FfmpegFrames {
- public:
-  FfmpegFrames(const std::string& path, int width, int height) : width_(width), height_(height) {
-    const std::string command = "ffmpeg -v error -i '" + path + "' -f rawvideo -pix_fmt bgr24 -";
-    pipe_ = popen(command.c_str(), "r");
-  }
-  ~FfmpegFrames() {
-    if (pipe_) pclose(pipe_);
-  }
-  bool Read(cv::Mat* frame) {
-    if (!pipe_) return false;
-    frame->create(height_, width_, CV_8UC3);
-    return std::fread(frame->data, 1, frame->total() * 3, pipe_) == frame->total() * 3;
-  }
-
- private:
-  int width_, height_;
-  FILE* pipe_ = nullptr;
-};
 
 const std::string kVideo = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
 

@@ -26,6 +26,31 @@ std::optional<NormalizedRect> ReadRect(const nlohmann::json& j) {
                         j.at("rotation").get<float>()};
 }
 
+// Hand landmarks carry no visibility or presence.
+std::vector<Landmark> ReadHandLandmarks(const nlohmann::json& array) {
+  std::vector<Landmark> out;
+  if (array.is_null()) return out;
+  for (const auto& l : array) {
+    out.push_back({l.at("x").get<float>(), l.at("y").get<float>(), l.at("z").get<float>()});
+  }
+  return out;
+}
+
+ReferenceHand ReadHand(const nlohmann::json& j, const std::string& side) {
+  ReferenceHand hand;
+  hand.landmarks = ReadHandLandmarks(j.at(side + "_hand_landmarks"));
+  hand.world_landmarks = ReadHandLandmarks(j.at(side + "_hand_world_landmarks"));
+  const auto& steps = j.at(side + "_hand");
+  if (steps.is_null()) return hand;
+  hand.roi_from_pose = ReadRect(steps.value("roi_from_pose", nlohmann::json()));
+  hand.roi_from_recrop = ReadRect(steps.value("roi_from_recrop", nlohmann::json()));
+  hand.tracking_roi = ReadRect(steps.value("tracking_roi", nlohmann::json()));
+  if (const auto it = steps.find("presence_score"); it != steps.end() && !it->is_null()) {
+    hand.presence = it->get<float>();
+  }
+  return hand;
+}
+
 // FIPS 180-4 SHA-256, enough for hashing test images.
 class Sha256 {
  public:
@@ -135,7 +160,27 @@ ReferenceFrame ReadReference(const std::string& path) {
   }
   frame.roi_from_detection = ReadRect(j.at("roi_from_detection"));
   frame.roi_from_landmarks = ReadRect(j.at("roi_from_landmarks"));
+  if (j.contains("left_hand")) {
+    frame.left_hand = ReadHand(j, "left");
+    frame.right_hand = ReadHand(j, "right");
+  }
   return frame;
+}
+
+FfmpegFrames::FfmpegFrames(const std::string& path, int width, int height)
+    : width_(width), height_(height) {
+  const std::string command = "ffmpeg -v error -i '" + path + "' -f rawvideo -pix_fmt bgr24 -";
+  pipe_ = popen(command.c_str(), "r");
+}
+
+FfmpegFrames::~FfmpegFrames() {
+  if (pipe_) pclose(pipe_);
+}
+
+bool FfmpegFrames::Read(cv::Mat* frame) {
+  if (!pipe_) return false;
+  frame->create(height_, width_, CV_8UC3);
+  return std::fread(frame->data, 1, frame->total() * 3, pipe_) == frame->total() * 3;
 }
 
 std::string RgbSha256(const cv::Mat& bgr) {

@@ -1,0 +1,142 @@
+// `vnect detect --hands` and `vnect run --hands` as a user runs them: the "hands" field where the
+// hand path found MediaPipe Holistic's hands, absent without --hands, and a missing hand model as
+// a clear error naming the file (exit 1, no output left behind).
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "vnect/core/testing/command_runner.h"
+#include "vnect/core/testing/temp_dir.h"
+#include "vnect/regressor/blazepose/mediapipe_reference.h"
+
+namespace vnect::hands {
+namespace {
+
+namespace fs = std::filesystem;
+using vnect::testing::CommandResult;
+using vnect::testing::RunCommand;
+
+const std::string kVnect = std::string(VNECT_BINARY_DIR) + "/apps/vnect/vnect";
+const std::string kImages = std::string(VNECT_DATA_DIR) + "/images";
+
+fs::path TempDir(const std::string& name) {
+  return vnect::testing::FreshTempDir("hands_command_test", name);
+}
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream file(path);
+  return nlohmann::json::parse(file);
+}
+
+TEST(VnectDetectHands, WritesBothHandsWhereMediaPipeFindsThem) {
+  const fs::path dir = TempDir("detect");
+  const CommandResult r = RunCommand(kVnect + " detect --image " + kImages +
+                                     "/standing_white_bg.jpg --hands --json " +
+                                     (dir / "out.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("hands: left found, right found"), std::string::npos) << r.output;
+  const nlohmann::json j = ReadJson(dir / "out.json");
+  const auto ref = blazepose::testing::ReadReference(
+      blazepose::testing::ReferenceDir() + "/holistic/static/complexity_1/standing_white_bg.json");
+  for (const auto& [side, hand] :
+       {std::pair{"left", ref.left_hand}, std::pair{"right", ref.right_hand}}) {
+    const nlohmann::json& ours = j.at("hands").at(side);
+    ASSERT_TRUE(ours.is_object()) << side;
+    EXPECT_TRUE(ours.at("tracked").get<bool>()) << side;
+    ASSERT_EQ(ours.at("landmarks").size(), 21u);
+    ASSERT_EQ(ours.at("world_landmarks").size(), 21u);
+    ASSERT_EQ(hand.landmarks.size(), 21u);
+    for (int i = 0; i < 21; ++i) {
+      EXPECT_NEAR(ours["landmarks"][i][0].get<double>(), hand.landmarks[i].x, 0.5) << side << i;
+      EXPECT_NEAR(ours["landmarks"][i][1].get<double>(), hand.landmarks[i].y, 0.5) << side << i;
+    }
+  }
+  // Without --hands the JSON has no "hands" field.
+  const CommandResult plain = RunCommand(kVnect + " detect --image " + kImages +
+                                         "/standing_white_bg.jpg --json " +
+                                         (dir / "plain.json").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_FALSE(ReadJson(dir / "plain.json").contains("hands"));
+}
+
+TEST(VnectDetectHands, NoHandLookedForWhereTheWristIsNotVisible) {
+  const fs::path dir = TempDir("tennis");
+  const CommandResult r = RunCommand(kVnect + " detect --image " + kImages +
+                                     "/coco_415_tennis.jpg --hands --json " +
+                                     (dir / "out.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json hands = ReadJson(dir / "out.json").at("hands");
+  // README of mediapipe_reference: left wrist not visible, right hand flag 0.01.
+  EXPECT_TRUE(hands.at("left").is_null());
+  ASSERT_TRUE(hands.at("right").is_object());
+  EXPECT_FALSE(hands.at("right").at("tracked").get<bool>());
+}
+
+TEST(VnectHands, MissingHandModelIsAnErrorNamingTheFile) {
+  const fs::path dir = TempDir("missing");
+  const fs::path models = dir / "models";
+  fs::create_directories(models);
+  for (const char* file : {"pose_detection.tflite", "pose_landmark_lite.tflite"}) {
+    fs::copy_file(fs::path(VNECT_MODEL_DIR) / file, models / file);
+  }
+  fs::copy_file(fs::path(VNECT_MODEL_DIR) / "hand_recrop.tflite", models / "hand_recrop.tflite");
+  const CommandResult detect = RunCommand(
+      kVnect + " detect --image " + kImages + "/standing_white_bg.jpg --model lite --hands " +
+      "--model-dir " + models.string() + " --json " + (dir / "out.json").string());
+  EXPECT_EQ(detect.exit_code, 1) << detect.output;
+  EXPECT_NE(detect.output.find("hand_landmark_full.tflite"), std::string::npos) << detect.output;
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+  const CommandResult run = RunCommand(
+      kVnect + " run --input " + kImages + "/standing_white_bg.jpg --model lite --hands " +
+      "--model-dir " + models.string() + " --json " + (dir / "out.jsonl").string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("hand_landmark_full.tflite"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out.jsonl"));
+  // Without --hands the hand models are not needed.
+  const CommandResult body = RunCommand(
+      kVnect + " run --input " + kImages + "/standing_white_bg.jpg --model lite --model-dir " +
+      models.string() + " --json " + (dir / "body.jsonl").string());
+  EXPECT_EQ(body.exit_code, 0) << body.output;
+}
+
+TEST(VnectRunHands, PoseLinesCarryTheHandsOnlyWithTheFlag) {
+  const fs::path dir = TempDir("run");
+  const std::string input = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
+  const CommandResult r = RunCommand(kVnect + " run --input " + input +
+                                     " --max-frames 10 --hands --json " +
+                                     (dir / "hands.jsonl").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("  hands "), std::string::npos) << "no hand stage in the summary\n"
+                                                          << r.output;
+  std::ifstream lines(dir / "hands.jsonl");
+  std::string line;
+  int with_hands = 0, found = 0;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.at("state") == "untracked") continue;
+    ASSERT_TRUE(j.contains("hands")) << line.substr(0, 200);
+    ++with_hands;
+    for (const char* side : {"left", "right"}) {
+      const nlohmann::json& hand = j["hands"][side];
+      if (hand.is_object() && hand.at("tracked").get<bool>()) ++found;
+    }
+  }
+  EXPECT_EQ(with_hands, 10);
+  EXPECT_GT(found, 10);  // Both hands are in view on most of these frames.
+  const CommandResult plain = RunCommand(kVnect + " run --input " + input +
+                                         " --max-frames 3 --json " +
+                                         (dir / "plain.jsonl").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_EQ(plain.output.find("  hands "), std::string::npos) << plain.output;
+  std::ifstream plain_lines(dir / "plain.jsonl");
+  while (std::getline(plain_lines, line)) {
+    EXPECT_FALSE(nlohmann::json::parse(line).contains("hands"));
+  }
+}
+
+}  // namespace
+}  // namespace vnect::hands

@@ -1,0 +1,31 @@
+#include "vnect/regressor/hands/hands_regressor.h"
+
+#include <chrono>
+
+namespace vnect::hands {
+
+StatusOr<std::vector<PersonEstimate>> HandsRegressor::Process(const cv::Mat& bgr_image,
+                                                              int64_t timestamp_us) {
+  VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> people,
+                         body_->Process(bgr_image, timestamp_us));
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<int> present;
+  for (PersonEstimate& person : people) {
+    VNECT_ASSIGN_OR_RETURN(person.hands,
+                           tracker_->Process(bgr_image, person.track_id, person.landmarks));
+    present.push_back(person.track_id);
+  }
+  tracker_->KeepOnly(present);
+  last_hands_us_ = std::chrono::duration_cast<std::chrono::microseconds>(
+                       std::chrono::steady_clock::now() - start)
+                       .count();
+  return people;
+}
+
+void HandsRegressor::Reset() {
+  last_hands_us_ = 0;
+  body_->Reset();
+  tracker_->Reset();
+}
+
+}  // namespace vnect::hands

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vnect/regressor/hands/hand_tracker.h"
+#include "vnect/regressor/pose_regressor.h"
+
+namespace vnect::hands {
+
+// A body regressor with MediaPipe Holistic's hand path on top (`--hands`): every person the body
+// regressor returns gets their PersonEstimate::hands from their own BlazePose landmarks, hand
+// regions tracked per track id. Thread-compatible.
+class HandsRegressor : public PoseRegressor {
+ public:
+  HandsRegressor(std::unique_ptr<PoseRegressor> body, std::unique_ptr<HandTracker> tracker)
+      : body_(std::move(body)), tracker_(std::move(tracker)) {}
+
+  StatusOr<std::vector<PersonEstimate>> Process(const cv::Mat& bgr_image,
+                                                int64_t timestamp_us) override;
+  void Reset() override;
+  std::string name() const override { return body_->name() + "+hands"; }
+  std::optional<int64_t> last_hands_us() const override { return last_hands_us_; }
+
+ private:
+  std::unique_ptr<PoseRegressor> body_;
+  std::unique_ptr<HandTracker> tracker_;
+  int64_t last_hands_us_ = 0;
+};
+
+}  // namespace vnect::hands
