@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 
 namespace vnect::hands {
 namespace {
@@ -46,8 +47,9 @@ Status HandTrackerOptions::Validate() const {
 StatusOr<std::unique_ptr<HandTracker>> HandTracker::Create(const HandModelOptions& models,
                                                            const HandTrackerOptions& options) {
   VNECT_RETURN_IF_ERROR(options.Validate());
-  VNECT_ASSIGN_OR_RETURN(auto landmarker, HandLandmarker::Create(models));
-  return std::unique_ptr<HandTracker>(new HandTracker(std::move(landmarker), options));
+  VNECT_ASSIGN_OR_RETURN(auto left, HandLandmarker::Create(models));
+  VNECT_ASSIGN_OR_RETURN(auto right, HandLandmarker::Create(models));
+  return std::unique_ptr<HandTracker>(new HandTracker(std::move(left), std::move(right), options));
 }
 
 StatusOr<Hands> HandTracker::Process(const cv::Mat& bgr, int track_id,
@@ -60,15 +62,23 @@ StatusOr<Hands> HandTracker::Process(const cv::Mat& bgr, int track_id,
   HandSteps& out = steps != nullptr ? *steps : local;
   out = HandSteps();
   PreviousHands& previous = previous_[track_id];
-  Hands hands;
-  VNECT_ASSIGN_OR_RETURN(hands.left, ProcessSide(bgr, body, true, previous.left, out.left));
-  VNECT_ASSIGN_OR_RETURN(hands.right, ProcessSide(bgr, body, false, previous.right, out.right));
-  return hands;
+  auto right_side = [&] {
+    return ProcessSide(bgr, body, false, *right_models_, previous.right, out.right);
+  };
+  std::future<StatusOr<std::optional<HandObservation>>> right;
+  if (options_.parallel_sides) right = std::async(std::launch::async, right_side);
+  StatusOr<std::optional<HandObservation>> left =
+      ProcessSide(bgr, body, true, *left_models_, previous.left, out.left);
+  StatusOr<std::optional<HandObservation>> right_result =
+      options_.parallel_sides ? right.get() : right_side();
+  if (!left.ok()) return left.status();
+  if (!right_result.ok()) return right_result.status();
+  return Hands{*std::move(left), *std::move(right_result)};
 }
 
 StatusOr<std::optional<HandObservation>> HandTracker::ProcessSide(
     const cv::Mat& bgr, const std::vector<NetworkLandmark>& body, bool left,
-    PreviousHand& previous, HandStep& step) {
+    HandLandmarker& models, PreviousHand& previous, HandStep& step) const {
   const NetworkLandmark& wrist = body[left ? kLeftWrist : kRightWrist];
   // MediaPipe gates the whole hand path on the wrist: no region, no tracking, no landmarks.
   if (!(wrist.visibility > options_.min_wrist_visibility)) {
@@ -80,7 +90,7 @@ StatusOr<std::optional<HandObservation>> HandTracker::ProcessSide(
   step.roi_from_pose = RoiFromPose(Normalised(wrist, bgr),
                                    Normalised(body[left ? kLeftPinky : kRightPinky], bgr),
                                    Normalised(body[left ? kLeftIndex : kRightIndex], bgr), w, h);
-  VNECT_ASSIGN_OR_RETURN(step.recrop_keypoints, models_->Recrop(bgr, step.roi_from_pose));
+  VNECT_ASSIGN_OR_RETURN(step.recrop_keypoints, models.Recrop(bgr, step.roi_from_pose));
   step.roi_from_recrop = RoiFromRecrop(step.recrop_keypoints, w, h);
   step.tracking_roi = step.roi_from_recrop;
   if (options_.tracking && previous) {
@@ -90,7 +100,7 @@ StatusOr<std::optional<HandObservation>> HandTracker::ProcessSide(
       step.from_previous_frame = true;
     }
   }
-  VNECT_ASSIGN_OR_RETURN(step.network, models_->Landmarks(bgr, step.tracking_roi));
+  VNECT_ASSIGN_OR_RETURN(step.network, models.Landmarks(bgr, step.tracking_roi));
   const bool found = step.network.presence >= options_.min_presence;
   if (found) {
     std::array<Point2f, kNumHandLandmarks> points;

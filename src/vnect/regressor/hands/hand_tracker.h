@@ -22,6 +22,9 @@ struct HandTrackerOptions {
   bool tracking = true;
   float min_presence = 0.5f;         // Hand flag at which a hand is found (MediaPipe: 0.5).
   float min_wrist_visibility = 0.1f;  // A hand is looked for only above this body wrist visibility.
+  // Run the right hand on a second thread while the left runs on the caller's (each side has its
+  // own copy of the networks): on two cores the hand path then takes about one hand's time.
+  bool parallel_sides = true;
   Status Validate() const;
 };
 
@@ -67,14 +70,19 @@ class HandTracker {
     PreviousHand left, right;
   };
 
-  HandTracker(std::unique_ptr<HandLandmarker> models, const HandTrackerOptions& options)
-      : models_(std::move(models)), options_(options) {}
+  HandTracker(std::unique_ptr<HandLandmarker> left, std::unique_ptr<HandLandmarker> right,
+              const HandTrackerOptions& options)
+      : left_models_(std::move(left)), right_models_(std::move(right)), options_(options) {}
+  // One side's path; touches only its own arguments and the options, so both sides may run at
+  // once.
   StatusOr<std::optional<HandObservation>> ProcessSide(const cv::Mat& bgr,
                                                        const std::vector<NetworkLandmark>& body,
-                                                       bool left, PreviousHand& previous,
-                                                       HandStep& step);
+                                                       bool left, HandLandmarker& models,
+                                                       PreviousHand& previous,
+                                                       HandStep& step) const;
 
-  std::unique_ptr<HandLandmarker> models_;
+  std::unique_ptr<HandLandmarker> left_models_;
+  std::unique_ptr<HandLandmarker> right_models_;  // The same networks, for the second thread.
   HandTrackerOptions options_;
   std::map<int, PreviousHands> previous_;  // By track id.
 };

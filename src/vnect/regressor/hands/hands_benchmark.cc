@@ -1,6 +1,6 @@
 // Cost of each hand network (hand_recrop, hand_landmark_full) on a real hand region, and of the
-// whole hand path for one person (both hands: two of each network plus the regions), on the
-// photo standing_white_bg.jpg, 1 and 2 threads.
+// whole hand path for one person (both hands: two of each network plus the regions; the sides one
+// after the other or at once), on the photo standing_white_bg.jpg, 1 and 2 threads.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -80,8 +80,11 @@ void BM_HandLandmarkFull(benchmark::State& state) {
 }
 
 // Both hands of one person, tracking on (the recrop network runs every frame regardless).
+// Args: threads per network, both sides at once (1) or one after the other (0).
 void BM_HandPathOnePerson(benchmark::State& state) {
-  auto tracker = HandTracker::Create(Models(state.range(0)), HandTrackerOptions{});
+  HandTrackerOptions options;
+  options.parallel_sides = state.range(1) != 0;
+  auto tracker = HandTracker::Create(Models(state.range(0)), options);
   CHECK(tracker.ok()) << tracker.status().ToString();
   for (auto _ : state) {
     auto hands = (*tracker)->Process(Photo(), 0, Body());
@@ -92,7 +95,11 @@ void BM_HandPathOnePerson(benchmark::State& state) {
 
 BENCHMARK(BM_HandRecrop)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandLandmarkFull)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HandPathOnePerson)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HandPathOnePerson)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 0})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace vnect::hands

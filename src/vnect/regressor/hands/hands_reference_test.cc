@@ -234,6 +234,33 @@ TEST(HandsRegressor, AddsHandsToTheBodyRegressorsPeople) {
   EXPECT_TRUE(blank->empty());
 }
 
+// Both sides at once (the default) give exactly what one after the other gives.
+TEST(HandTracker, ParallelSidesGiveTheSameHands) {
+  const cv::Mat image = cv::imread(std::string(VNECT_DATA_DIR) + "/images/sitting_street.jpg");
+  ASSERT_FALSE(image.empty());
+  auto body = MakeBody(/*tracking=*/false);
+  ASSERT_NE(body, nullptr);
+  auto people = body->Process(image, 0);
+  ASSERT_TRUE(people.ok() && people->size() == 1u);
+  HandModelOptions models;
+  models.model_dir = VNECT_MODEL_DIR;
+  HandTrackerOptions sequential;
+  sequential.parallel_sides = false;
+  auto one_by_one = HandTracker::Create(models, sequential);
+  auto parallel = MakeTracker(/*tracking=*/true);
+  ASSERT_TRUE(one_by_one.ok());
+  ASSERT_NE(parallel, nullptr);
+  for (int frame = 0; frame < 2; ++frame) {  // The second frame tracks from the first.
+    auto a = (*one_by_one)->Process(image, 0, people->front().landmarks);
+    auto b = parallel->Process(image, 0, people->front().landmarks);
+    ASSERT_TRUE(a.ok() && b.ok());
+    ASSERT_TRUE(a->left && b->left && a->right && b->right);
+    EXPECT_EQ(a->left->landmarks_px, b->left->landmarks_px);
+    EXPECT_EQ(a->right->landmarks_px, b->right->landmarks_px);
+    EXPECT_EQ(a->right->world_landmarks_mm, b->right->world_landmarks_mm);
+  }
+}
+
 TEST(HandTracker, RefusesABodyWithoutBlazePosesLandmarks) {
   auto tracker = MakeTracker(/*tracking=*/true);
   ASSERT_NE(tracker, nullptr);
