@@ -99,6 +99,7 @@ BENCHMARK(BM_HandPathOnePerson)
     ->Args({1, 0})
     ->Args({1, 1})
     ->Args({2, 0})
+    ->UseRealTime()  // The right hand runs on another thread: CPU time of this one says little.
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
