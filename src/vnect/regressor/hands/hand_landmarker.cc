@@ -1,5 +1,6 @@
 #include "vnect/regressor/hands/hand_landmarker.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <span>
 
