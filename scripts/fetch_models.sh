@@ -36,7 +36,12 @@ trap 'rm -rf "$work"' EXIT
 
 # fetch_package PACKAGE TARBALL SHA256 DIR: the npm tarball, checked, unpacked into $work/DIR.
 fetch_package() {
-  (cd "$work" && npm pack --silent "$1" >/dev/null)
+  # --silent would hide npm's own error too (an unreachable registry, a certificate it does not
+  # trust): keep its errors, and say which package failed.
+  if ! (cd "$work" && npm pack --loglevel=error "$1" >/dev/null); then
+    echo "error: npm could not fetch $1 from the registry (npm's message above)" >&2
+    exit 1
+  fi
   if ! sha_ok "$work/$2" "$3"; then
     echo "error: $2 from the npm registry does not have the expected SHA-256" >&2
     exit 1
