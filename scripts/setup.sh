@@ -69,7 +69,7 @@ if [ -f tools/js/package.json ]; then
     echo "== npm packages for the consumer tests: installed at the locked versions"
   else
     echo "== installing npm packages for the consumer tests"
-    (cd tools/js && npm ci --no-audit --no-fund --silent)
+    (cd tools/js && npm ci --no-audit --no-fund --loglevel=error)  # not --silent: it hides npm's errors
   fi
 fi
 
