@@ -20,7 +20,7 @@ DEBIAN_PACKAGES=(
   libopencv-dev
   libxnnpack-dev libpthreadpool-dev
   libflatbuffers-dev
-  libcli11-dev nlohmann-json3-dev libspdlog-dev libtinygltf-dev libassimp-dev
+  libcli11-dev nlohmann-json3-dev libspdlog-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liblo-dev liblo-tools libwebsocketpp-dev libasio-dev libboost-dev
   python3-onnx python3-numpy python3-protobuf protobuf-compiler libprotobuf-dev

@@ -2,14 +2,17 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command_registry.h"
 #include "vnect/fitting/raw_baseline.h"
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera_floor.h"
+#include "vnect/io/animation_file.h"
 #include "vnect/io/atomic_output_file.h"
 #include "vnect/io/bvh_writer.h"
 #include "vnect/io/observation_jsonl.h"
@@ -78,6 +81,9 @@ int RunFit(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--out", out_path, "output pose JSON Lines file")->required();
   app.add_option("--bvh", bvh_path, "also write the skeleton animation as BVH (centimetres)");
+  std::string gltf_path, vrma_path;
+  app.add_option("--gltf", gltf_path, "also write the motion as binary glTF with a skinned mannequin");
+  app.add_option("--vrma", vrma_path, "also write the motion as VRM Animation (any VRM 1.0 avatar)");
   app.add_flag("--raw", raw,
                "write the raw per-frame baseline instead: observed 3D joints at the least-squares "
                "root, no filtering or fitting");
@@ -97,8 +103,12 @@ int RunFit(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   const StatusOr<fitting::LowerBodyPose> lower_body_pose = fitting::ParseLowerBodyPose(lower_body);
   if (!lower_body_pose.ok()) return Fail(lower_body_pose.status());
-  if (raw && !bvh_path.empty()) {
-    return Fail(InvalidArgumentError("--bvh needs a fitted skeleton; it cannot be used with --raw"));
+  for (const auto& [flag, path] : {std::pair{"--bvh", bvh_path}, std::pair{"--gltf", gltf_path},
+                                   std::pair{"--vrma", vrma_path}}) {
+    if (raw && !path.empty()) {
+      return Fail(InvalidArgumentError(std::string(flag) +
+                                       " needs a fitted skeleton; it cannot be used with --raw"));
+    }
   }
 
   // Everything is read and checked before any output is created.
@@ -136,6 +146,16 @@ int RunFit(int argc, char** argv) {
           "x" + std::to_string(o.image_size.y()) + " but the camera's is " +
           std::to_string(camera->width()) + "x" + std::to_string(camera->height())));
     }
+  }
+
+  // The animation files open before the fit, so a path that cannot be written fails first.
+  std::vector<std::unique_ptr<AnimationFile>> animation_files;
+  for (const auto& [path, format] : {std::pair{gltf_path, AnimationFormat::kGltf},
+                                     std::pair{vrma_path, AnimationFormat::kVrma}}) {
+    if (path.empty()) continue;
+    auto file = AnimationFile::Open(path, format, MedianFrameTimeS(*observations));
+    if (!file.ok()) return Fail(file.status());
+    animation_files.push_back(*std::move(file));
   }
 
   std::vector<SkeletonPose> poses;
@@ -187,7 +207,16 @@ int RunFit(int argc, char** argv) {
     Status status = WriteBvh(*skeleton, poses, bvh_options, bvh->stream());
     if (!status.ok()) return Fail(status.WithContext(bvh_path));
   }
-  // Both files appear only when both are complete.
+  // The animation files are written (and committed) first, since they can still fail on what they
+  // hold; the pose lines and the BVH then appear only when both are complete.
+  for (const std::unique_ptr<AnimationFile>& file : animation_files) {
+    for (const SkeletonPose& pose : poses) {
+      Status added = file->Add(pose);
+      if (!added.ok()) return Fail(added);
+    }
+    Status finished = file->Finish(*skeleton);
+    if (!finished.ok()) return Fail(finished);
+  }
   Status status = out->Commit();
   if (!status.ok()) return Fail(status);
   if (bvh.has_value()) {
@@ -196,8 +225,12 @@ int RunFit(int argc, char** argv) {
   }
   int tracked = 0;
   for (const SkeletonPose& pose : poses) tracked += pose.state != TrackingState::kUntracked;
-  std::fprintf(stderr, "vnect fit: %zu frames (%d with a person) -> %s%s%s\n", poses.size(), tracked,
-               out_path.c_str(), bvh_path.empty() ? "" : ", ", bvh_path.c_str());
+  std::string outputs = out_path;
+  for (const std::string& path : {bvh_path, gltf_path, vrma_path}) {
+    if (!path.empty()) outputs += ", " + path;
+  }
+  std::fprintf(stderr, "vnect fit: %zu frames (%d with a person) -> %s\n", poses.size(), tracked,
+               outputs.c_str());
   return 0;
 }
 

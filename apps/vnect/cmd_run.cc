@@ -114,6 +114,10 @@ int RunRun(int argc, char** argv) {
                  "world: the BVH stands on the estimated floor (Y up); camera: in the camera's frame")
       ->check(CLI::IsMember({"world", "camera"}))
       ->capture_default_str();
+  app.add_option("--gltf", options.outputs.gltf_path,
+                 "write the motion as binary glTF (.glb) with a skinned mannequin here");
+  app.add_option("--vrma", options.outputs.vrma_path,
+                 "write the motion as VRM Animation (.vrma) here, for any VRM 1.0 avatar");
   app.add_option("--camera-height-mm", options.camera_height_mm,
                  "the camera's height above the floor, mm (with --camera-pitch-deg: a known floor)");
   app.add_option("--camera-pitch-deg", options.camera_pitch_deg,

@@ -1,19 +1,29 @@
 vnect_module(io
   SOURCES
+    animation_file.cc
     atomic_output_file.cc
     bvh_reader.cc
     bvh_writer.cc
+    gltf_model.cc
+    gltf_writer.cc
     jsonl.cc
+    mannequin_mesh.cc
     mocap_clip.cc
     observation_jsonl.cc
     pose_jsonl.cc
-  PUBLIC_DEPS vnect_core vnect_geometry vnect_skeleton nlohmann_json::nlohmann_json)
+    skeletal_animation.cc
+    vrm_animation_writer.cc
+    vrm_avatar_writer.cc
+    vrm_humanoid.cc
+  PUBLIC_DEPS vnect_core vnect_geometry vnect_skeleton nlohmann_json::nlohmann_json
+              TinyGLTF::TinyGLTF)
 
 vnect_test(io_test
   SOURCES
     atomic_output_file_test.cc
     bvh_reader_test.cc
     bvh_writer_test.cc
+    gltf_writer_test.cc
     mocap_clip_test.cc
     observation_jsonl_test.cc
     pose_jsonl_test.cc

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "vnect/output/bvh_sink.h"
+#include "vnect/output/gltf_sink.h"
 #include "vnect/output/jsonl_sink.h"
 #include "vnect/output/overlay_sink.h"
 #include "vnect/output/vmc_sink.h"
@@ -25,6 +26,8 @@ Status CheckNotAFolder(const std::string& path, const char* flag) {
 Status RunOutputsOptions::Validate() const {
   if (!json_path.empty()) VNECT_RETURN_IF_ERROR(CheckNotAFolder(json_path, "--json"));
   if (!bvh_path.empty()) VNECT_RETURN_IF_ERROR(CheckNotAFolder(bvh_path, "--bvh"));
+  if (!gltf_path.empty()) VNECT_RETURN_IF_ERROR(CheckNotAFolder(gltf_path, "--gltf"));
+  if (!vrma_path.empty()) VNECT_RETURN_IF_ERROR(CheckNotAFolder(vrma_path, "--vrma"));
   if (!overlay_path.empty()) VNECT_RETURN_IF_ERROR(CheckNotAFolder(overlay_path, "--overlay"));
   if (vmc) VNECT_RETURN_IF_ERROR(vmc->Validate());
   if (websocket) VNECT_RETURN_IF_ERROR(websocket->Validate());
@@ -49,6 +52,12 @@ StatusOr<std::unique_ptr<SinkList>> OpenRunOutputs(const RunOutputsOptions& opti
     VNECT_ASSIGN_OR_RETURN(std::unique_ptr<BvhSink> bvh, BvhSink::Open(options.bvh_path, stream,
                                                                       options.bvh_floor_frame));
     sinks->Add(std::move(bvh));
+  }
+  for (const auto& [path, format] : {std::pair{options.gltf_path, AnimationFormat::kGltf},
+                                     std::pair{options.vrma_path, AnimationFormat::kVrma}}) {
+    if (path.empty()) continue;
+    VNECT_ASSIGN_OR_RETURN(std::unique_ptr<GltfSink> animation, GltfSink::Open(path, format, stream));
+    sinks->Add(std::move(animation));
   }
   if (!options.overlay_path.empty()) {
     VNECT_ASSIGN_OR_RETURN(std::unique_ptr<OverlayVideoSink> overlay,

@@ -22,6 +22,10 @@ struct RunOutputsOptions {
   // Write the BVH in the floor frame once the floor is known (--bvh-frame world, the default), or
   // in the camera's frame (--bvh-frame camera).
   bool bvh_floor_frame = true;
+  // The motion as binary glTF with the skinned mannequin, and as VRM Animation
+  // (docs/animation_formats.md); empty = none.
+  std::string gltf_path;
+  std::string vrma_path;
   // Overlay video (.mp4/.mov/.mkv/.avi): the frame with the 2D skeleton and a 3D view; empty = none.
   std::string overlay_path;
   // Show the overlay in a window (needs a display).
@@ -39,7 +43,8 @@ struct RunOutputsOptions {
 
   Status Validate() const;
   bool HasOutput() const {
-    return !json_path.empty() || !bvh_path.empty() || !overlay_path.empty() || display ||
+    return !json_path.empty() || !bvh_path.empty() || !gltf_path.empty() || !vrma_path.empty() ||
+           !overlay_path.empty() || display ||
            vmc.has_value() || websocket.has_value();
   }
 };

@@ -5,7 +5,8 @@
 # joint within 3 cm of y = 0 in at least MIN_ON_FLOOR of the frames. That share is what `vnect run`
 # achieves today with the floor estimated and feet not locked (73.6 % on 2026-12-17, the first 59
 # frames before the floor is known included), not issue 13's 95 % (docs/fitting.md, "Grounding":
-# why, and what foot locking would give).
+# why, and what foot locking would give). The run's glTF and VRM Animation play in three.js with
+# every joint where the pose lines put it (below).
 # Usage: run_bvh_threejs_test.sh VNECT_BINARY DATA_DIR TOOLS_JS_DIR. Exit 77 (skipped) without
 # node or tools/js/node_modules.
 set -euo pipefail
@@ -16,8 +17,14 @@ source "$(dirname "$0")/../../../tests/require_threejs.sh"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 "$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --json "$WORK/poses.jsonl" \
-  --bvh "$WORK/run.bvh"
+  --bvh "$WORK/run.bvh" --gltf "$WORK/run.glb" --vrma "$WORK/run.vrma"
 frames=$(grep -c . "$WORK/poses.jsonl")
 node "$JS/check_bvh.mjs" "$WORK/run.bvh" 21 "$frames"
 MIN_ON_FLOOR=0.70
 node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
+# The same run's glTF and VRM Animation (docs/animation_formats.md): every joint within 1 mm of the
+# pose line at 5 frames with a floor, every bone of `vnect avatar`'s VRM within 5° (the run keeps
+# the default proportions, which the avatar has, at the default height).
+node "$JS/check_gltf.mjs" "$WORK/run.glb" "$WORK/poses.jsonl" 1.0 5
+"$VNECT" avatar --out "$WORK/mannequin.vrm"
+node "$JS/check_vrma.mjs" "$WORK/mannequin.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5

@@ -70,6 +70,10 @@ TEST(VnectRun, UnwritableOutputs) {
                         "/no/such/dir");
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --overlay /no/such/dir/out.mp4"),
                         "/no/such/dir");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --gltf /no/such/dir/out.glb"),
+                        "--gltf: cannot create output file '/no/such/dir");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --vrma /no/such/dir/out.vrma"),
+                        "--vrma: cannot create output file '/no/such/dir");
   fs::path dir = TempDir("unwritable");
   // A folder where a file should go.
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --json " + dir.string()), "is a folder");
