@@ -3,8 +3,10 @@
 // into a clip for it), and checks that no console error or warning comes up, the clip has one key
 // per pose line, and, played to frame k, every humanoid bone of the avatar points from its joint to
 // each child joint in the direction the pose line of frame k has (joints_3d_world), within
-// TOLERANCE_DEG, at FRAMES frames spread over the clip.
-// Usage: node check_vrma.mjs AVATAR.vrm FILE.vrma POSES.jsonl TOLERANCE_DEG FRAMES
+// TOLERANCE_DEG, at FRAMES frames spread over the clip. With `limbs`, only the bones with one child
+// joint (limbs, spine, neck): an avatar keeps its own shape of the rigid groups (the hips' and the
+// chest's children), so those point as the pose line's only on an avatar of the fitted proportions.
+// Usage: node check_vrma.mjs AVATAR.vrm FILE.vrma POSES.jsonl TOLERANCE_DEG FRAMES [limbs]
 import { AnimationMixer, LoopOnce, Vector3 } from 'three';
 import { VRMLoaderPlugin } from '@pixiv/three-vrm';
 import { VRMAnimationLoaderPlugin, createVRMAnimationClip } from '@pixiv/three-vrm-animation';
@@ -12,7 +14,8 @@ import {
   JOINT_NAMES, framesToCheck, loadGltfStrictly, loadProblems, readPoseLines,
 } from './load_gltf_strictly.mjs';
 
-const [avatarFile, vrmaFile, posesFile, toleranceArg, framesArg] = process.argv.slice(2);
+const [avatarFile, vrmaFile, posesFile, toleranceArg, framesArg, limbsArg] = process.argv.slice(2);
+const limbsOnly = limbsArg === 'limbs';
 if (!avatarFile || !vrmaFile || !posesFile || !toleranceArg || !framesArg) {
   console.log('usage: node check_vrma.mjs AVATAR.vrm FILE.vrma POSES.jsonl TOLERANCE_DEG FRAMES');
   process.exit(2);
@@ -56,6 +59,7 @@ if (vrm && vrmAnimation) {
       const joint = JOINT_NAMES.indexOf(node.name);
       const children = node.children.filter((c) => JOINT_NAMES.includes(c.name));
       if (joint < 0 || children.length === 0) problems.push(`humanoid bone ${bone} is node ${node.name}`);
+      if (limbsOnly && children.length > 1) continue;
       for (const child of children) {
         const from = node.getWorldPosition(new Vector3());
         const got = child.getWorldPosition(new Vector3()).sub(from).normalize();

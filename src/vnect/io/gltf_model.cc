@@ -1,8 +1,6 @@
 #include "vnect/io/gltf_model.h"
 
-#include <algorithm>
 #include <array>
-#include <cstring>
 #include <limits>
 #include <utility>
 

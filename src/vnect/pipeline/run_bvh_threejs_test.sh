@@ -23,8 +23,9 @@ node "$JS/check_bvh.mjs" "$WORK/run.bvh" 21 "$frames"
 MIN_ON_FLOOR=0.70
 node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
 # The same run's glTF and VRM Animation (docs/animation_formats.md): every joint within 1 mm of the
-# pose line at 5 frames with a floor, every bone of `vnect avatar`'s VRM within 5° (the run keeps
-# the default proportions, which the avatar has, at the default height).
+# pose line at 5 frames with a floor; on `vnect avatar`'s VRM, every limb, spine and neck bone
+# within 5° (the avatar keeps its own shoulders: the run's BlazePose skeleton has them level, the
+# avatar's default proportions 8.6° lower).
 node "$JS/check_gltf.mjs" "$WORK/run.glb" "$WORK/poses.jsonl" 1.0 5
 "$VNECT" avatar --out "$WORK/mannequin.vrm"
-node "$JS/check_vrma.mjs" "$WORK/mannequin.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5
+node "$JS/check_vrma.mjs" "$WORK/mannequin.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5 limbs
