@@ -4,7 +4,8 @@
 # start on a loaded machine still finds the stream), is replayed at its own frame rate
 # (--realtime), as a camera would deliver it, while tools/js/check_viewer.mjs opens the page, waits
 # for 20 pose lines and for the floor to be known, and checks the drawing (a tracked, upright,
-# person-sized skeleton standing on the floor grid; no console error); then the run is stopped
+# person-sized skeleton standing on the floor grid, the grey mannequin in the same pose to its
+# right; no console error; SCREENSHOT=x.png keeps a screenshot); then the run is stopped
 # with SIGINT and must exit cleanly.
 # Usage: viewer_chromium_test.sh VNECT_BINARY DATA_DIR SOURCE_DIR
 # Skipped (77) without Chromium or tools/js/node_modules, a failure under CI (scripts/setup.sh

@@ -1,11 +1,11 @@
 // Opens tools/web/viewer.html in headless Chromium against a running `vnect run --websocket PORT`
 // and checks what a user would see: the page connects, receives pose lines, logs no error, and
-// draws an upright, person-sized skeleton. With `floor`, it also waits for a pose line whose floor
+// draws an upright, person-sized skeleton, and the grey mannequin in the same pose to its right. With `floor`, it also waits for a pose line whose floor
 // is known and checks that the floor grid is drawn under the skeleton: its rows span the
 // skeleton's lowest row (the feet stand on it).
 // Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [floor]   (env CHROMIUM: the browser
-// binary, default /usr/bin/chromium). Exit 0 = all checks hold; 1 = a check failed (the reason on
-// stderr).
+// binary, default /usr/bin/chromium; env SCREENSHOT: also save what the page shows there, a .png).
+// Exit 0 = all checks hold; 1 = a check failed (the reason on stderr).
 import { chromium } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
 
@@ -23,6 +23,10 @@ const FLOOR_RGB = [0x33, 0xaa, 0x66];  // viewer.html's FLOOR_COLOUR.
 // Floor pixels expected at least: 9 + 9 grid lines 2 px wide, most of them hundreds of px long.
 const MIN_FLOOR_PIXELS = 2000;
 const MIN_HEIGHT_FRACTION = 0.4;
+// The mannequin: grey pixels (channels within 20 of each other, brighter than 90: viewer.html's
+// MANNEQUIN_RGB shaded 0.7..1), below the status line; its bones are 10 to 50 px wide here.
+const MIN_MANNEQUIN_PIXELS = 3000;
+const STATUS_ROWS = 30;
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -49,24 +53,41 @@ try {
   const status = await page.textContent('#status');
   // Two animation frames, so the canvas shows the latest pose.
   await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const scan = rgb => page.evaluate(([r, g, b]) => {
+  // The pixels of one colour (rgb), or the mannequin's greys (rgb null): their count, rows and mean column.
+  const scan = (rgb, firstRow = 0) => page.evaluate(([rgb, firstRow]) => {
     const canvas = document.getElementById('view');
     const pixels = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-    let count = 0, top = canvas.height, bottom = -1;
-    for (let i = 0; i < pixels.length; i += 4) {
-      if (Math.abs(pixels[i] - r) + Math.abs(pixels[i + 1] - g) + Math.abs(pixels[i + 2] - b) < 30) {
+    let count = 0, top = canvas.height, bottom = -1, columns = 0;
+    for (let i = 4 * firstRow * canvas.width; i < pixels.length; i += 4) {
+      const [r, g, b] = [pixels[i], pixels[i + 1], pixels[i + 2]];
+      const match = rgb
+        ? Math.abs(r - rgb[0]) + Math.abs(g - rgb[1]) + Math.abs(b - rgb[2]) < 30
+        : Math.max(r, g, b) - Math.min(r, g, b) < 20 && Math.min(r, g, b) > 90;
+      if (match) {
         ++count;
         const y = Math.floor(i / 4 / canvas.width);
         top = Math.min(top, y);
         bottom = Math.max(bottom, y);
+        columns += (i / 4) % canvas.width;
       }
     }
-    return { count, top, bottom, height: canvas.height };
-  }, rgb);
+    return { count, top, bottom, height: canvas.height, column: count ? columns / count : -1 };
+  }, [rgb, firstRow]);
+  if (process.env.SCREENSHOT) await page.screenshot({ path: process.env.SCREENSHOT });
   const drawing = await scan(BONE_RGB);
   const fraction = drawing.count ? (drawing.bottom - drawing.top) / drawing.height : 0;
   console.log(`status "${status}"; ${drawing.count} bone pixels spanning rows ` +
               `${drawing.top}..${drawing.bottom} (${(100 * fraction).toFixed(0)}% of the height)`);
+  const mannequin = await scan(null, STATUS_ROWS);
+  const mannequinFraction = mannequin.count ? (mannequin.bottom - mannequin.top) / mannequin.height : 0;
+  console.log(`mannequin: ${mannequin.count} grey pixels spanning rows ${mannequin.top}..` +
+              `${mannequin.bottom}, mean column ${mannequin.column.toFixed(0)} (the skeleton's ` +
+              `${drawing.column.toFixed(0)})`);
+  if (mannequin.count < MIN_MANNEQUIN_PIXELS || mannequinFraction < MIN_HEIGHT_FRACTION ||
+      !(mannequin.column > drawing.column)) {
+    problems.push(`no person-sized mannequin right of the skeleton: ${mannequin.count} pixels over ` +
+                  `${(100 * mannequinFraction).toFixed(0)}% of the height, mean column ${mannequin.column}`);
+  }
   if (!/\(tracked\)/.test(status)) problems.push(`status does not show a tracked frame: "${status}"`);
   if (wantFloor) {
     const floor = await scan(FLOOR_RGB);
