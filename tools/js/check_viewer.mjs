@@ -3,14 +3,17 @@
 // draws an upright, person-sized skeleton, and the grey mannequin in the same pose to its right. With `floor`, it also waits for a pose line whose floor
 // is known and checks that the floor grid is drawn under the skeleton: its rows span the
 // skeleton's lowest row (the feet stand on it).
-// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [floor]   (env CHROMIUM: the browser
+// With `vrm` (after `floor`; VIEWER_HTML an http:// URL of the page with &vrm=… in it), it also
+// waits for the page to show that VRM avatar, and the mannequin check looks at it.
+// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [floor [vrm]]   (env CHROMIUM: the browser
 // binary, default /usr/bin/chromium; env SCREENSHOT: also save what the page shows there, a .png).
 // Exit 0 = all checks hold; 1 = a check failed (the reason on stderr).
 import { chromium } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
 
-const [viewerPath, port, minFramesArg, floorArg] = process.argv.slice(2);
+const [viewerPath, port, minFramesArg, floorArg, vrmArg] = process.argv.slice(2);
 const wantFloor = floorArg === 'floor';
+const wantVrm = vrmArg === 'vrm';
 if (!viewerPath || !port || !minFramesArg) {
   console.error('usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES');
   process.exit(2);
@@ -30,7 +33,8 @@ const STATUS_ROWS = 30;
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  args: ['--no-sandbox', '--allow-file-access-from-files'],
+  args: ['--no-sandbox', '--allow-file-access-from-files', '--use-angle=swiftshader',
+         '--enable-unsafe-swiftshader'],
 });
 const problems = [];
 try {
@@ -39,7 +43,9 @@ try {
     if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
   });
   page.on('pageerror', error => problems.push(`page error: ${error.message}`));
-  const url = `${pathToFileURL(viewerPath).href}?port=${port}`;
+  const pageUrl = /^https?:/.test(viewerPath) ? new URL(viewerPath) : pathToFileURL(viewerPath);
+  pageUrl.searchParams.set('port', port);
+  const url = pageUrl.href;
   await page.goto(url);
   await page.waitForFunction(
     n => /^vnect: (\d+) frames$/.test(document.title) &&
@@ -50,13 +56,23 @@ try {
         () => /floor (estimated|given)/.test(document.getElementById('status').textContent),
         null, { timeout: 60000 });
   }
+  if (wantVrm) {
+    await page.waitForFunction(() => document.body.dataset.avatar === 'vrm', null, { timeout: 60000 });
+  }
   const status = await page.textContent('#status');
   // Two animation frames, so the canvas shows the latest pose.
   await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
   // The pixels of one colour (rgb), or the mannequin's greys (rgb null): their count, rows and mean column.
   const scan = (rgb, firstRow = 0) => page.evaluate(([rgb, firstRow]) => {
-    const canvas = document.getElementById('view');
-    const pixels = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    // The drawing with the VRM avatar's WebGL canvas (when there is one) over it, as seen.
+    const view = document.getElementById('view');
+    const canvas = document.createElement('canvas');
+    [canvas.width, canvas.height] = [view.width, view.height];
+    const context = canvas.getContext('2d');
+    context.drawImage(view, 0, 0);
+    const avatar = document.getElementById('avatar');
+    if (avatar && avatar.width > 0) context.drawImage(avatar, 0, 0, view.width, view.height);
+    const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
     let count = 0, top = canvas.height, bottom = -1, columns = 0;
     for (let i = 4 * firstRow * canvas.width; i < pixels.length; i += 4) {
       const [r, g, b] = [pixels[i], pixels[i + 1], pixels[i + 2]];

@@ -8,5 +8,5 @@ vnect_module(output
   PRIVATE_DEPS opencv_highgui)
 
 vnect_test(output_test
-  SOURCES run_outputs_test.cc sink_list_test.cc
+  SOURCES gltf_sink_test.cc run_outputs_test.cc sink_list_test.cc
   DEPS vnect_output)
