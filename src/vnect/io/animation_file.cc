@@ -44,10 +44,6 @@ Status AnimationFile::Add(const SkeletonPose& pose) {
 
 Status AnimationFile::Finish(const Skeleton& skeleton) {
   const std::string context = std::string(flag()) + " " + path();
-  if (recorder_.frames() == 0) return FailedPreconditionError(context + ": no frame was written");
-  if (skeleton.num_joints() != recorder_.topology().num_joints()) {
-    return InvalidArgumentError(context + ": the skeleton's joints are not those of the frames");
-  }
   const SkeletalAnimation animation = recorder_.Build();
   Status status = format_ == AnimationFormat::kGltf
                       ? WriteGltfAnimation(skeleton, animation, out_.stream())

@@ -7,6 +7,7 @@ namespace vnect {
 
 Status WriteGltfAnimation(const Skeleton& skeleton, const SkeletalAnimation& animation,
                           std::ostream& out) {
+  VNECT_RETURN_IF_ERROR(CheckAnimationFits(skeleton, animation));
   const GltfRestPose rest = GltfRestPoseOf(skeleton);
   GltfModelBuilder model;
   const GltfJointNodes joints = model.AddSkeleton(skeleton, rest);

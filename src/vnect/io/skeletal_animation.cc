@@ -34,6 +34,15 @@ GltfRestPose GltfRestPoseOf(const Skeleton& skeleton) {
   return pose;
 }
 
+Status CheckAnimationFits(const Skeleton& skeleton, const SkeletalAnimation& animation) {
+  if (animation.frames() == 0) return InvalidArgumentError("no frame was written");
+  if (animation.num_joints != skeleton.num_joints() ||
+      animation.rotations.size() != static_cast<size_t>(animation.frames()) * animation.num_joints) {
+    return InvalidArgumentError("the skeleton's joints are not those of the frames");
+  }
+  return OkStatus();
+}
+
 SkeletalAnimationRecorder::SkeletalAnimationRecorder(
     std::shared_ptr<const SkeletonTopology> topology, double frame_time_s)
     : topology_(std::move(topology)),

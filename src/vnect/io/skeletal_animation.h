@@ -38,6 +38,10 @@ struct SkeletalAnimation {
   int frames() const { return static_cast<int>(root_translation_m.size()); }
 };
 
+// Whether `animation` can be written with `skeleton` as its rest pose: at least one frame, one
+// rotation per joint of the skeleton a frame. Else kInvalidArgument.
+Status CheckAnimationFits(const Skeleton& skeleton, const SkeletalAnimation& animation);
+
 // Collects a stream of poses into a SkeletalAnimation, as the BVH writer treats them
 // (io/bvh_writer.h): a tracked frame in its own floor frame (glTF's axes are the floor frame's: Y up
 // along the floor's normal, right-handed), the frames before the first floor frame in that one,
@@ -56,9 +60,6 @@ class SkeletalAnimationRecorder {
   Status Add(const SkeletonPose& pose);
   // The frames so far, in glTF's frame.
   SkeletalAnimation Build() const;
-
-  int frames() const { return static_cast<int>(frames_.size()); }
-  const SkeletonTopology& topology() const { return *topology_; }
 
  private:
   struct Frame {

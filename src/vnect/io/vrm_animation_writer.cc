@@ -9,6 +9,7 @@ namespace vnect {
 
 Status WriteVrmAnimation(const Skeleton& skeleton, const SkeletalAnimation& animation,
                          std::ostream& out) {
+  VNECT_RETURN_IF_ERROR(CheckAnimationFits(skeleton, animation));
   VNECT_ASSIGN_OR_RETURN(const std::vector<VrmHumanBone> bones,
                          VrmHumanoidOf(skeleton.topology()));
   GltfModelBuilder model;
