@@ -7,6 +7,7 @@
 # * tools/js/check_vrma.mjs: @pixiv/three-vrm loads the avatar, @pixiv/three-vrm-animation turns the
 #   .vrma into a clip for it; played to frame k, every humanoid bone points where the pose line's
 #   bone does within 5°, at 5 frames (on a skeleton of the avatar's proportions, see below).
+# * tools/js/validate_gltf.mjs: the Khronos glTF Validator reports no error or warning on any of them.
 # * Bad input fails before any work with a clear message and leaves no file: an output path that
 #   cannot be written (--gltf, --vrma), --raw with them, a height no skeleton has (avatar).
 # The motion is a real walk (Bandai Namco mocap) through `vnect synth`, as tests/bvh_threejs_test.sh.
@@ -56,4 +57,6 @@ node "$JS/check_gltf.mjs" "$WORK/walk.glb" "$WORK/poses.jsonl" 1.0 5
 "$VNECT" avatar --out "$WORK/mannequin.vrm"
 if ls "$WORK" | grep -q '\.tmp$'; then fail "temporaries left: $(ls "$WORK")"; fi
 node "$JS/check_vrma.mjs" "$WORK/mannequin.vrm" "$WORK/walk.vrma" "$WORK/poses_default.jsonl" 5 5
+# The Khronos glTF Validator finds no error or warning in any of the three.
+node "$JS/validate_gltf.mjs" "$WORK/walk.glb" "$WORK/walk.vrma" "$WORK/mannequin.vrm"
 echo "PASSED"
