@@ -14,6 +14,21 @@ namespace {
 constexpr double kMinAnkleStandingHeightMm = 20.0;
 constexpr double kMaxAnkleStandingHeightMm = 150.0;
 
+// Where the camera's ray through `point` (camera at the origin) meets the plane `height_mm`
+// above the floor; the point moved along the floor's normal instead where that ray misses it
+// (a ray parallel to the floor or a camera below that height).
+Eigen::Vector3d OnFloorAlongRay(const Eigen::Vector3d& point, const GroundPlane& floor,
+                                double height_mm) {
+  const Eigen::Vector3d vertical = point - (floor.HeightMm(point) - height_mm) * floor.normal;
+  const double norm = point.norm();
+  if (norm < 1e-9) return vertical;
+  const Eigen::Vector3d ray = point / norm;
+  const double rise_per_mm = floor.normal.dot(ray);
+  if (std::abs(rise_per_mm) < 1e-3) return vertical;
+  const double distance_mm = (height_mm - floor.offset_mm) / rise_per_mm;
+  return distance_mm > 0.0 ? Eigen::Vector3d(distance_mm * ray) : vertical;
+}
+
 }  // namespace
 
 Status GroundingOptions::Validate() const {
@@ -28,6 +43,9 @@ Status GroundingOptions::Validate() const {
   if (!(release_decay_s > 0.0)) return InvalidArgumentError("grounding release_decay_s must be > 0");
   if (!(root_correction_decay_s > 0.0)) {
     return InvalidArgumentError("grounding root_correction_decay_s must be > 0");
+  }
+  if (!(ray_anchor_follow_s >= 0.0) || !std::isfinite(ray_anchor_follow_s)) {
+    return InvalidArgumentError("grounding ray_anchor_follow_s must be >= 0");
   }
   if (!(max_floor_push_mm > 0.0)) return InvalidArgumentError("grounding max_floor_push_mm must be > 0");
   if (!(ankle_floor_fraction >= 0.0 && ankle_floor_fraction <= 1.0)) {
@@ -132,6 +150,9 @@ void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor
   const Eigen::Vector3d root_mm = out->root_mm;
   target.floor = floor;
   target.min_height_mm = min_height_mm_;
+  // Eigen leaves vectors uninitialised: an unlocked point's anchor (blend 0) still enters E_lock's
+  // residual as 0 · (p − a), which is NaN for garbage a.
+  target.anchors_mm.fill(Eigen::Vector3d::Zero());
   for (int i = 0; i < kNumFootPoints; ++i) {
     if (floor.HeightMm(filtered[kFootJoints[i]]) < min_height_mm_[i] - options_.max_floor_push_mm) {
       target.min_height_mm[i] = -std::numeric_limits<double>::infinity();
@@ -172,7 +193,14 @@ void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor
     } else {
       lock.held_s += dt_s;
     }
-    if (lock.frames < options_.anchor_frames) {
+    if (options_.anchors_on_rays) {
+      const Eigen::Vector3d on_ray = OnFloorAlongRay(point, floor, standing_height_mm_[i]);
+      const double follow = lock.frames == 0 || options_.ray_anchor_follow_s == 0.0
+                                ? 1.0
+                                : 1.0 - std::exp(-dt_s / options_.ray_anchor_follow_s);
+      lock.anchor += follow * (on_ray - lock.anchor);
+      lock.frames = 1;
+    } else if (lock.frames < options_.anchor_frames) {
       lock.anchor_sum += on_floor;
       ++lock.frames;
       lock.anchor = lock.anchor_sum / lock.frames;
@@ -189,7 +217,7 @@ void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor
   out->rotations = result.rotations;
   out->root_mm = result.root_mm;
   out->joints_3d_global_mm = BodyJoints(result.joints_3d_global_mm);
-  root_correction_mm_ = result.root_mm - root_mm;
+  if (options_.feet_set_depth) root_correction_mm_ = result.root_mm - root_mm;
   last_published_ = out->joints_3d_global_mm;
 }
 

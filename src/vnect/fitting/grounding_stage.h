@@ -22,9 +22,28 @@ struct GroundingOptions {
   // Off: the tracker publishes the filtered pose as it is, with no ground, contacts or world joints.
   bool enabled = true;
   // Off: the floor, contacts and world joints are still estimated and output, but the pose is
-  // published as filtered, without the foot-lock solve (`vnect run`'s default for now: on the
-  // shared video the locks made the global motion jitterier than raw, docs/fitting.md).
+  // published as filtered, without the foot-lock solve.
   bool lock_feet = true;
+  // Off (`vnect fit`): a held point's anchor is where it was planted (put on the floor, averaged
+  // over anchor_frames), so it stays still. On (`vnect run`): its anchor is, each frame, where the
+  // filtered point's viewing ray meets the floor at its standing height, so the lock fixes the
+  // point's height through its depth, which the image measures only weakly, and leaves where it
+  // is in the image to the keypoints. On network output, holding a foot where it was planted
+  // took the fit 0.1 px (shared video) to 1.6 px (taiji) farther from the confident keypoints,
+  // as their 2D feet move while the contact holds (docs/fitting.md, "Grounding").
+  bool anchors_on_rays = false;
+  // With anchors_on_rays: the anchor moves towards that ray's point on the floor with this time
+  // constant instead of jumping to it each frame, s; >= 0. Where a ray meets the floor at a
+  // grazing angle, the keypoints' jitter moves that point along the floor several times as much
+  // (shared video: all joints' jitter 9.3 instead of 7.5 mm/frame² unlocked).
+  double ray_anchor_follow_s = 0.0;
+  // On (`vnect fit`): the root correction each solve makes carries over to the next frame while
+  // a foot is held, so planted feet set the person's depth. Off (`vnect run`, with a stiff root
+  // σ): every solve starts from the filtered root and the legs bend to hold the feet. On network
+  // output a carried correction ratchets: with a stiff root each frame's small push still adds
+  // up (taiji: the fit 14 px off the keypoints instead of 7.8), and with the loose root the root
+  // took every frame's leg noise (shared video: root jitter 13.9 vs 3.46 mm/frame² unlocked).
+  bool feet_set_depth = true;
   // A known floor (the toe-joint plane, core/ground.h) instead of estimating one: from the camera's
   // height and pitch or the camera YAML. Unset: estimated from the feet.
   std::optional<GroundPlane> given_floor;

@@ -99,5 +99,86 @@ TEST_F(GroundingStageTest, KeepsFeetOutOfTheFloor) {
   }
 }
 
+// The mean |second difference| of the published root over frames 30-119 of a person standing
+// still whose filtered legs swing by ±2° at the hips each frame (what the network's leg noise
+// does), the root itself steady; *toe_motion: the held right toe's mean motion per frame.
+double RootJitterWithLegNoise(const Skeleton& skeleton, const GroundPlane& floor,
+                              const GroundingOptions& options, double* toe_motion) {
+  auto stage = GroundingStage::Create(skeleton, options).value();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> swing(-2.0 * M_PI / 180.0, 2.0 * M_PI / 180.0);
+  const Eigen::Vector3d root(0.0, 0.0, 4000.0);
+  std::vector<Eigen::Vector3d> roots, toes;
+  for (int frame = 0; frame < 120; ++frame) {
+    JointRotations rotations = IdentityRotations();
+    for (Joint hip : {kRightHip, kLeftHip}) {
+      rotations[hip] = Eigen::AngleAxisd(swing(rng), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    }
+    const GroundedPose pose = stage->Process(rotations, root, frame * kFrameUs);
+    if (frame < 30) continue;
+    roots.push_back(pose.root_mm);
+    toes.push_back(pose.joints_3d_global_mm[kRightToe]);
+  }
+  double jitter = 0.0, motion = 0.0;
+  for (size_t k = 2; k < roots.size(); ++k) {
+    jitter += (roots[k] - 2.0 * roots[k - 1] + roots[k - 2]).norm() / (roots.size() - 2);
+  }
+  for (size_t k = 1; k < toes.size(); ++k) motion += (toes[k] - toes[k - 1]).norm() / (toes.size() - 1);
+  *toe_motion = motion;
+  return jitter;
+}
+
+// `vnect run`'s grounding: the root where the filters put it, the legs bend to hold the feet.
+GroundingOptions StiffRoot(const GroundPlane& floor) {
+  GroundingOptions options;
+  options.given_floor = floor;
+  options.solver.root_sigma_mm = Eigen::Vector3d::Constant(0.1);
+  options.feet_set_depth = false;
+  return options;
+}
+
+TEST_F(GroundingStageTest, AStiffRootDoesNotTakeTheLegsNoise) {
+  GroundingOptions loose;
+  loose.given_floor = floor_;
+  // The hips' swing moves the toes by up to ±30 mm a frame: let the contacts hold anyway.
+  loose.contacts.on_speed_mm_per_s = 5000.0;
+  loose.contacts.off_speed_mm_per_s = 6000.0;
+  GroundingOptions stiff = StiffRoot(floor_);
+  stiff.contacts = loose.contacts;
+  double loose_toe = 0.0, stiff_toe = 0.0;
+  const double loose_jitter = RootJitterWithLegNoise(skeleton_, floor_, loose, &loose_toe);
+  const double stiff_jitter = RootJitterWithLegNoise(skeleton_, floor_, stiff, &stiff_toe);
+  // The loose root takes the swing; the stiff one stays where the (steady) filtered root is.
+  EXPECT_GT(loose_jitter, 5.0);
+  EXPECT_LT(stiff_jitter, 0.1 * loose_jitter) << stiff_jitter << " vs " << loose_jitter;
+  // Both hold the toe: it moves a few mm a frame where the filtered toe swings by tens.
+  EXPECT_LT(stiff_toe, 5.0);
+  EXPECT_LT(loose_toe, 5.0);
+}
+
+TEST_F(GroundingStageTest, RayAnchorsPutTheFootOnTheFloorWhereTheImageSeesIt) {
+  GroundingOptions options = StiffRoot(floor_);
+  options.anchors_on_rays = true;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  // The filtered person sinks 30 mm into the floor while sliding sideways at 0.3 m/s (slow
+  // enough to stay in contact): the held toe comes up onto the floor along its own viewing ray,
+  // so it stays where the image sees it, and slides with it.
+  for (int frame = 0; frame < 40; ++frame) {
+    const Eigen::Vector3d root = kRoot + Eigen::Vector3d(10.0 * frame, 30.0, 0.0);
+    const GroundedPose pose = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+    if (frame < 10) continue;
+    ASSERT_TRUE(pose.contacts[1]) << frame;
+    const Eigen::Vector3d toe = pose.joints_3d_global_mm[kRightToe];
+    const Eigen::Vector3d filtered_toe =
+        ForwardKinematics(skeleton_, IdentityRotations(), root)[kRightToe];
+    EXPECT_NEAR(floor_.HeightMm(toe), 0.0, 3.0) << frame;
+    EXPECT_LT(std::acos(std::min(1.0, toe.normalized().dot(filtered_toe.normalized()))), 1e-3)
+        << frame;
+    // The root barely moves: the legs take most of lifting a 30 mm sink along the rays
+    // (measured 4.9 mm of root).
+    EXPECT_LT((pose.root_mm - root).norm(), 8.0) << frame;
+  }
+}
+
 }  // namespace
 }  // namespace vnect::fitting

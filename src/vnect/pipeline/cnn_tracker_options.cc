@@ -12,10 +12,17 @@ StatusOr<Smoothing> ParseSmoothing(const std::string& name) {
 
 SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   SkeletonTrackerOptions options;
-  // The floor, contacts and world joints are estimated, but feet are not locked yet: on the
-  // shared video the lock solve made the global motion jitterier than the raw network output
-  // (docs/fitting.md, "Grounding").
+  // Feet are not locked unless asked (`vnect run --lock-feet`): the locks put the feet on the
+  // floor but bend the legs each frame, which costs all joints' jitter and the fit's distance to
+  // the keypoints (docs/fitting.md, "Grounding"). When asked, the root stays where the filters put
+  // it (σ 0.1 mm instead of `vnect fit`'s loose depth, no correction carried over: a loose root
+  // took every frame's leg noise, root jitter 13.9 vs 3.46 mm/frame² on the shared video), and a
+  // held foot is put on the floor along its viewing ray, where the image sees it.
   options.grounding.lock_feet = false;
+  options.grounding.solver.root_sigma_mm = Eigen::Vector3d::Constant(0.1);
+  options.grounding.feet_set_depth = false;
+  options.grounding.anchors_on_rays = true;
+  options.grounding.ray_anchor_follow_s = 0.1;
   if (smoothing == Smoothing::kResponsive) return options;
   // Every filter is set here, also where the value equals today's tracker default: they were
   // tuned together on network output, and a re-tuning of the defaults on `vnect synth` data

@@ -21,3 +21,8 @@ frames=$(grep -c . "$WORK/poses.jsonl")
 node "$JS/check_bvh.mjs" "$WORK/run.bvh" 21 "$frames"
 MIN_ON_FLOOR=0.70
 node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
+# With --lock-feet the held feet are put on the floor: 90.4 % on 2026-12-18 (the 59 frames before
+# the floor is known are not locked, so issue 13's 95 % is not reached).
+"$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --lock-feet --bvh "$WORK/locked.bvh"
+node "$JS/check_bvh.mjs" "$WORK/locked.bvh" 21 "$frames"
+node "$JS/check_bvh_floor.mjs" "$WORK/locked.bvh" 0.88 3

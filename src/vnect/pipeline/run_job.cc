@@ -72,6 +72,7 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
   tracker_options.person_height_mm = options.person_height_mm;
   tracker_options.calibration_frames = options.calibration_frames;
   tracker_options.grounding.given_floor = given_floor;
+  tracker_options.grounding.lock_feet = options.lock_feet;
   tracker_options.pose_prior = options.pose_prior;
   VNECT_ASSIGN_OR_RETURN(const RegressorSpec spec, ParseRegressorSpec(options.model));
   if (spec.kind == RegressorSpec::Kind::kBlazePose) {
