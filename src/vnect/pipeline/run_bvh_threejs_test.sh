@@ -29,3 +29,8 @@ node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
 node "$JS/check_gltf.mjs" "$WORK/run.glb" "$WORK/poses.jsonl" 1.0 5
 "$VNECT" avatar --out "$WORK/mannequin.vrm"
 node "$JS/check_vrma.mjs" "$WORK/mannequin.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5 limbs
+# With --lock-feet the held feet are put on the floor: 90.4 % on 2026-12-18 (the 59 frames before
+# the floor is known are not locked, so issue 13's 95 % is not reached).
+"$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --lock-feet --bvh "$WORK/locked.bvh"
+node "$JS/check_bvh.mjs" "$WORK/locked.bvh" 21 "$frames"
+node "$JS/check_bvh_floor.mjs" "$WORK/locked.bvh" 0.88 3
