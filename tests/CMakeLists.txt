@@ -20,6 +20,10 @@ vnect_script_test(bvh_threejs_import bvh_threejs_test.sh 120
 # three.js's BVHLoader imports the body with both hands, every finger joint where it was fitted.
 vnect_script_test(bvh_threejs_hands_import bvh_threejs_hands_test.sh 120
   $<TARGET_FILE:hand_skeleton_bvh_test> ${CMAKE_SOURCE_DIR}/tools/js)
+# `vnect fit` fits the fingers to MediaPipe Holistic's hand landmarks (clean, noisy, a hand
+# missing, hands swapped); its BVH has them, and three.js imports them where vnect put them.
+vnect_script_test(fingers_fit fingers_fit_test.sh 300
+  $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 # Blender 3.4's BVH importer takes what `vnect fit --bvh` and `vnect run --bvh` write (skipped
 # where blender is not installed: it is not part of scripts/setup.sh, being large).
 vnect_script_test(bvh_blender_import bvh_blender_test.sh 300

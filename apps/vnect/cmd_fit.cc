@@ -151,6 +151,9 @@ int RunFit(int argc, char** argv) {
     options.grounding.enabled = !no_grounding;
     options.grounding.given_floor = *given_floor;
     options.pose_prior.lower_body = *lower_body_pose;
+    // Observations with the "hands" field (`vnect detect --hands`): fit the fingers too.
+    options.hands.enabled = std::any_of(observations->begin(), observations->end(),
+                                        [](const Observation& o) { return o.hands.left || o.hands.right; });
     auto tracker = SkeletonTracker::Create(options);
     if (!tracker.ok()) return Fail(tracker.status());
     if (calibration_frames > 0) {

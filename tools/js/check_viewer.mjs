@@ -2,15 +2,19 @@
 // and checks what a user would see: the page connects, receives pose lines, logs no error, and
 // draws an upright, person-sized skeleton. With `floor`, it also waits for a pose line whose floor
 // is known and checks that the floor grid is drawn under the skeleton: its rows span the
-// skeleton's lowest row (the feet stand on it).
-// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [floor]   (env CHROMIUM: the browser
-// binary, default /usr/bin/chromium). Exit 0 = all checks hold; 1 = a check failed (the reason on
+// skeleton's lowest row (the feet stand on it). With `hands`, it also checks that fitted fingers
+// are drawn (the hand colour, both hands). With REPLAY.jsonl, the page's WebSocket is answered by
+// Playwright with that file's pose lines (30 a second) instead of a running server.
+// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [floor|hands|-] [REPLAY.jsonl]
+// (env CHROMIUM: the browser binary, default /usr/bin/chromium). Exit 0 = all checks hold; 1 = a check failed (the reason on
 // stderr).
 import { chromium } from 'playwright-core';
+import { readFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 
-const [viewerPath, port, minFramesArg, floorArg] = process.argv.slice(2);
-const wantFloor = floorArg === 'floor';
+const [viewerPath, port, minFramesArg, modeArg, replayFile] = process.argv.slice(2);
+const wantFloor = modeArg === 'floor';
+const wantHands = modeArg === 'hands';
 if (!viewerPath || !port || !minFramesArg) {
   console.error('usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES');
   process.exit(2);
@@ -23,6 +27,10 @@ const FLOOR_RGB = [0x33, 0xaa, 0x66];  // viewer.html's FLOOR_COLOUR.
 // Floor pixels expected at least: 9 + 9 grid lines 2 px wide, most of them hundreds of px long.
 const MIN_FLOOR_PIXELS = 2000;
 const MIN_HEIGHT_FRACTION = 0.4;
+const HAND_RGB = [0xff, 0x44, 0xcc];  // viewer.html's HAND_COLOUR.
+// Hand pixels expected at least: two hands of 25 lines 2 px wide, a few px long each at a full
+// body's scale (the shared video's fit: 125).
+const MIN_HAND_PIXELS = 60;
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -35,6 +43,15 @@ try {
     if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
   });
   page.on('pageerror', error => problems.push(`page error: ${error.message}`));
+  if (replayFile) {
+    const lines = readFileSync(replayFile, 'utf8').split('\n').filter(Boolean);
+    await page.routeWebSocket(/.*/, ws => {
+      let next = 0;
+      const timer = setInterval(() => {
+        if (next < lines.length) ws.send(lines[next++]); else clearInterval(timer);
+      }, 33);
+    });
+  }
   const url = `${pathToFileURL(viewerPath).href}?port=${port}`;
   await page.goto(url);
   await page.waitForFunction(
@@ -77,6 +94,13 @@ try {
     } else if (drawing.bottom < floor.top || drawing.bottom > floor.bottom) {
       problems.push(`the skeleton's lowest row ${drawing.bottom} is not on the floor grid ` +
                     `(rows ${floor.top}..${floor.bottom})`);
+    }
+  }
+  if (wantHands) {
+    const hands = await scan(HAND_RGB);
+    console.log(`hands: ${hands.count} finger pixels spanning rows ${hands.top}..${hands.bottom}`);
+    if (hands.count < MIN_HAND_PIXELS) {
+      problems.push(`${hands.count} finger pixels, expected at least ${MIN_HAND_PIXELS}`);
     }
   }
   if (fraction < MIN_HEIGHT_FRACTION) {

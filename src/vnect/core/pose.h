@@ -20,6 +20,13 @@ struct FitStats {
   int64_t time_us = 0;   // Wall time of the solve.
 };
 
+// Whether each hand's fingers follow this frame's hand landmarks; false: the hand is not seen and
+// holds (or turns to) the relaxed pose (fitting/hand_tracker.h).
+struct HandsTracked {
+  bool left = false;
+  bool right = false;
+};
+
 // The system's output for one frame: the fitted, filtered skeleton (paper §4.2: P^G_t, θ_t, d_t).
 struct SkeletonPose {
   int64_t frame = 0;
@@ -38,6 +45,8 @@ struct SkeletonPose {
   // emits, what every sink writes and what the filters and the grounding work on.
   std::vector<Eigen::Vector3d> extra_joints_3d_global_mm;
   std::vector<Eigen::Quaterniond> extra_joint_rotations;
+  // Set with the hand joints of skeleton/hand_topology.h (a fit with hands on).
+  std::optional<HandsTracked> hands_tracked;
   FitStats fit;
   // How much each fitted joint is observed, in [0, 1] (index = joint id): 1 where the network sees
   // it and the fit follows the network, 0 where a prior holds it (fitting/pose_prior.h). Set by

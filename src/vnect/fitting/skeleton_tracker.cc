@@ -26,6 +26,7 @@ Status SkeletonTrackerOptions::Validate() const {
   VNECT_RETURN_IF_ERROR(root_filter.Validate().WithContext("root_filter"));
   VNECT_RETURN_IF_ERROR(grounding.Validate());
   VNECT_RETURN_IF_ERROR(pose_prior.Validate().WithContext("pose_prior"));
+  VNECT_RETURN_IF_ERROR(hands.Validate());
   return fitter.Validate();
 }
 
@@ -42,6 +43,12 @@ StatusOr<std::unique_ptr<SkeletonTracker>> SkeletonTracker::Create(
   if (options.grounding.enabled) {
     VNECT_ASSIGN_OR_RETURN(tracker->grounding_,
                            fitting::GroundingStage::Create(skeleton, options.grounding));
+  }
+  if (options.hands.enabled) {
+    VNECT_ASSIGN_OR_RETURN(tracker->hands_,
+                           fitting::HandTracker::Create(options.hands, skeleton,
+                                                        options.keypoints_filter,
+                                                        options.local_filter));
   }
   if (options.camera.has_value()) {
     VNECT_ASSIGN_OR_RETURN(tracker->fitter_,
@@ -71,7 +78,12 @@ void SkeletonTracker::Reset() {
   pose_prior_.Reset();
   if (fitter_ != nullptr) fitter_->Reset();
   if (grounding_ != nullptr) grounding_->Reset();
+  if (hands_ != nullptr) hands_->Reset();
   has_previous_ = false;
+}
+
+const Skeleton& SkeletonTracker::skeleton() const {
+  return hands_ != nullptr ? hands_->skeleton() : skeleton_;
 }
 
 Status SkeletonTracker::EnsureCamera(const Observation& observation) {
@@ -99,6 +111,7 @@ Status SkeletonTracker::UseSkeleton(const Skeleton& skeleton) {
   skeleton_ = skeleton;
   if (fitter_ != nullptr) fitter_->SetSkeleton(skeleton);
   if (grounding_ != nullptr) grounding_->SetSkeleton(skeleton);
+  if (hands_ != nullptr) hands_->SetBodySkeleton(skeleton);
   Reset();
   return OkStatus();
 }
@@ -120,6 +133,15 @@ Status CheckFinite(const Observation& observation) {
     if (!k.px.allFinite() || !std::isfinite(k.confidence) || !observation.joints_3d_mm[j].allFinite()) {
       return InvalidArgumentError("frame " + std::to_string(observation.frame) + ": joint '" +
                                   std::string(kJointName[j]) + "' has a non-finite value");
+    }
+  }
+  for (const auto* hand : {&observation.hands.left, &observation.hands.right}) {
+    if (!hand->has_value()) continue;
+    for (int k = 0; k < kNumHandLandmarks; ++k) {
+      if (!(*hand)->landmarks_px[k].allFinite() || !(*hand)->world_landmarks_mm[k].allFinite()) {
+        return InvalidArgumentError("frame " + std::to_string(observation.frame) +
+                                    ": a hand landmark has a non-finite value");
+      }
     }
   }
   return OkStatus();
@@ -161,7 +183,9 @@ Status SkeletonTracker::CalibrateFrom(std::span<const Observation> observations)
   VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated, FinishCalibration(calibrator, &observed_scale));
   calibrator_.reset();  // An explicit calibration replaces the streaming one.
   observed_scale_ = observed_scale;
-  return UseSkeleton(calibrated);
+  VNECT_RETURN_IF_ERROR(UseSkeleton(calibrated));
+  if (hands_ != nullptr) hands_->CalibrateFrom(observations, observed_scale);
+  return OkStatus();
 }
 
 StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) {
@@ -204,6 +228,7 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
       observed_scale_ = observed_scale;
       fitter_->SetSkeleton(calibrated);
       if (grounding_ != nullptr) grounding_->SetSkeleton(calibrated);
+      if (hands_ != nullptr) hands_->SetBodySkeleton(calibrated);
       global_filter_.Reset();
       root_filter_.Reset();
     }
@@ -263,6 +288,10 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) 
   for (int j = 0; j < kNumJoints; ++j) {
     pose.joints_3d_mm[j] = pose.joints_3d_global_mm[j] - root;
     pose.joint_rotations[j] = Eigen::Quaterniond(rotations[j]).normalized();
+  }
+  if (hands_ != nullptr) {
+    // The fingers on the finished body: the wrists' rotations and the hand joints.
+    hands_->Apply(observation, rotations, root, *camera_, observed_scale_.value_or(1.0), &pose);
   }
   pose.joint_confidence = view.observed;
   pose.fit.iterations = fit->summary.iterations;

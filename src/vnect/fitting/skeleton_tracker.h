@@ -11,6 +11,7 @@
 #include "vnect/filter/joints_filter.h"
 #include "vnect/filter/one_euro_filter.h"
 #include "vnect/fitting/grounding_stage.h"
+#include "vnect/fitting/hand_tracker.h"
 #include "vnect/fitting/pose_prior.h"
 #include "vnect/fitting/root_filter.h"
 #include "vnect/fitting/skeleton_fitter.h"
@@ -65,6 +66,9 @@ struct SkeletonTrackerOptions {
   fitting::GroundingOptions grounding;
   // What holds the joints the network does not see (partial views: `--lower-body`).
   fitting::PosePriorOptions pose_prior;
+  // The fingers (issue 9; fitting/hand_tracker.h): off by default, and then nothing of the body's
+  // fit changes.
+  fitting::HandFitOptions hands;
 
   Status Validate() const;
 };
@@ -95,7 +99,9 @@ class SkeletonTracker {
   // resets. Frames without a person are skipped; fails if none is left.
   Status CalibrateFrom(std::span<const Observation> observations);
 
-  const Skeleton& skeleton() const { return skeleton_; }
+  // The skeleton the poses are output with: the body's, or with hands on the body with both hands
+  // (skeleton/hand_topology.h).
+  const Skeleton& skeleton() const;
   // The fit summary of the last tracked frame.
   const fitting::FitSummary& last_fit_summary() const { return last_summary_; }
 
@@ -126,6 +132,7 @@ class SkeletonTracker {
   // was placed that much too close. Retargeting stays only for the default proportions.
   std::optional<double> observed_scale_;
   std::unique_ptr<fitting::GroundingStage> grounding_;  // Null when grounding is off.
+  std::unique_ptr<fitting::HandTracker> hands_;          // Null when the hands are off.
   bool has_previous_ = false;
   int64_t previous_timestamp_us_ = 0;
   fitting::FitSummary last_summary_;

@@ -3,6 +3,7 @@ vnect_module(io
     atomic_output_file.cc
     bvh_reader.cc
     bvh_writer.cc
+    fitted_hands_json.cc
     hands_json.cc
     jsonl.cc
     mocap_clip.cc

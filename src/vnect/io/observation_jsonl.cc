@@ -3,6 +3,8 @@
 #include <string>
 #include <utility>
 
+#include "vnect/io/hands_json.h"
+
 namespace vnect {
 
 using jsonl::FieldError;
@@ -40,6 +42,11 @@ StatusOr<Observation> ObservationFromJson(const nlohmann::json& line, const Loca
     obs.keypoints_2d[j] = {keypoints[j].head<2>(), conf};
   }
   VNECT_ASSIGN_OR_RETURN(obs.joints_3d_mm, jsonl::GetJointArray<3>(line, "joints_3d", where));
+  // Optional: lines without it (every file before issue 9) have no hands.
+  const auto hands_it = line.find("hands");
+  if (hands_it != line.end()) {
+    VNECT_ASSIGN_OR_RETURN(obs.hands, jsonl::HandsFromJson(*hands_it, "hands", where));
+  }
   return obs;
 }
 
@@ -55,6 +62,9 @@ nlohmann::json ObservationToJson(const Observation& observation) {
   out["image_size"] = {observation.image_size.x(), observation.image_size.y()};
   out["keypoints_2d"] = std::move(keypoints);
   out["joints_3d"] = jsonl::JointArrayToJson<3>(observation.joints_3d_mm);
+  if (observation.hands.left || observation.hands.right) {
+    out["hands"] = jsonl::HandsToJson(observation.hands);
+  }
   return out;
 }
 

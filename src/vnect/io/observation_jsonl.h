@@ -14,9 +14,10 @@ namespace vnect {
 
 // The observation line (docs/data_formats.md), one per frame:
 //   {"frame": int, "timestamp_us": int, "image_size": [W, H],
-//    "keypoints_2d": [[u, v, conf] ×21], "joints_3d": [[x, y, z] ×21]}
+//    "keypoints_2d": [[u, v, conf] ×21], "joints_3d": [[x, y, z] ×21], "hands": {...}}
 // Pixels in the project's image convention, conf in [0, 1] (0 = missing), joints_3d root-relative
-// in mm with camera-aligned axes; joint order as core/joints.h. Unknown fields are ignored.
+// in mm with camera-aligned axes; joint order as core/joints.h; "hands" optional (io/hands_json.h;
+// absent: no hands, written only when a hand was looked for). Unknown fields are ignored.
 
 // Parses one observation line's object; errors name where.file, where.line and the field.
 StatusOr<Observation> ObservationFromJson(const nlohmann::json& line, const jsonl::Location& where);

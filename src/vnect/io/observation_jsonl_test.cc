@@ -52,6 +52,30 @@ TEST(ObservationJsonl, RoundTrips) {
   }
 }
 
+TEST(ObservationJsonl, HandsRoundTripAndAbsentMeansNone) {
+  Observation with_hands = MakeObservation(1);
+  HandObservation hand;
+  for (int i = 0; i < kNumHandLandmarks; ++i) {
+    hand.landmarks_px[i] = {300.5 + i, 150.25, -0.5 * i};
+    hand.world_landmarks_mm[i] = {i * 2.0, -i * 1.5, 3.0};
+  }
+  hand.score = 0.75;
+  hand.tracked = true;
+  with_hands.hands.right = hand;
+  EXPECT_EQ(Line(MakeObservation(0)).find("hands"), std::string::npos);  // Old lines unchanged.
+  const std::string path =
+      WriteFile("obs_hands.jsonl", Line(MakeObservation(0)) + Line(with_hands));
+  const auto read = ReadObservations(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  ASSERT_EQ(read->size(), 2u);
+  EXPECT_FALSE((*read)[0].hands.left || (*read)[0].hands.right);
+  EXPECT_FALSE((*read)[1].hands.left.has_value());
+  ASSERT_TRUE((*read)[1].hands.right.has_value());
+  EXPECT_NEAR(((*read)[1].hands.right->landmarks_px[20] - hand.landmarks_px[20]).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(((*read)[1].hands.right->world_landmarks_mm[7] - hand.world_landmarks_mm[7]).norm(),
+              0.0, 1e-9);
+}
+
 // Each bad line must give an error naming the file, the line number and the field.
 struct BadCase {
   std::string name;
@@ -110,7 +134,9 @@ INSTANTIATE_TEST_SUITE_P(
                     BadCase{"timestamp", Edited("\"timestamp_us\":34333", "\"timestamp_us\":1000"),
                             "field 'timestamp_us': 1000 does not increase"},
                     BadCase{"frame", Edited("\"frame\":1", "\"frame\":0"),
-                            "field 'frame': 0 does not increase"}),
+                            "field 'frame': 0 does not increase"},
+                    BadCase{"hands", Edited("\"frame\":1,", "\"frame\":1,\"hands\":{\"left\":7},"),
+                            "field 'hands.left': expected an object or null"}),
     [](const testing::TestParamInfo<BadCase>& info) { return info.param.name; });
 
 // Printing a value recurses once per level: a field nested 10^5 deep crashed the error message

@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include "vnect/io/fitted_hands_json.h"
+
 namespace vnect {
 
 using jsonl::FieldError;
@@ -136,6 +138,7 @@ nlohmann::json PoseToJson(const SkeletonPose& pose, const PoseLineOptions& optio
   if (pose.joints_3d_world_mm.has_value()) {
     out["joints_3d_world"] = jsonl::JointArrayToJson<3>(*pose.joints_3d_world_mm);
   }
+  jsonl::AddFittedHands(pose, options.rotations, &out);
   return out;
 }
 
@@ -234,6 +237,7 @@ StatusOr<SkeletonPose> PoseFromJson(const nlohmann::json& line, const Location& 
     VNECT_ASSIGN_OR_RETURN(pose.joints_3d_world_mm,
                            jsonl::GetJointArray<3>(line, "joints_3d_world", where));
   }
+  VNECT_RETURN_IF_ERROR(jsonl::ReadFittedHands(line, where, &pose));
   return pose;
 }
 

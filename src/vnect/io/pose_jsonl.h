@@ -25,7 +25,9 @@ namespace vnect {
 //    optional "ground": {"normal": [x,y,z] | null, "offset_mm": d | null,
 //                        "state": "estimating" | "estimated" | "given"} (camera space, n·p + d = 0),
 //    optional "contacts": {"r_ankle", "r_toe", "l_ankle", "l_toe": bool},
-//    optional "joints_3d_world": [[x,y,z] ×21] (mm, floor frame)}
+//    optional "joints_3d_world": [[x,y,z] ×21] (mm, floor frame),
+//    optional "hand_joints_3d_global", "hand_joint_rotations", "hands_tracked" (the fitted
+//    fingers, io/fitted_hands_json.h)}
 // An "untracked" line has only frame, timestamp_us and state.
 
 // Which optional parts a writer emits.

@@ -97,6 +97,34 @@ TEST(PoseJsonl, RoundTripsGroundContactsAndWorldJoints) {
   EXPECT_FALSE(back->ground->plane.has_value());
 }
 
+TEST(PoseJsonl, RoundTripsFittedHandsAndLeavesThemOutWithout) {
+  EXPECT_FALSE(PoseToJson(MakePose(1)).contains("hands_tracked"));
+  SkeletonPose pose = MakePose(1);
+  for (int i = 0; i < 40; ++i) {
+    pose.extra_joints_3d_global_mm.push_back(Eigen::Vector3d(i, -2.5 * i, 900.0 + i));
+    pose.extra_joint_rotations.push_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.02 * i, Eigen::Vector3d::UnitZ())));
+  }
+  pose.hands_tracked = HandsTracked{.left = true, .right = false};
+  const nlohmann::json line = PoseToJson(pose);
+  ASSERT_EQ(line.at("hand_joints_3d_global").size(), 40u);
+  const auto read = PoseFromJson(line, {"poses.jsonl", 1});
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  ASSERT_TRUE(read->hands_tracked.has_value());
+  EXPECT_TRUE(read->hands_tracked->left);
+  EXPECT_FALSE(read->hands_tracked->right);
+  ASSERT_EQ(read->extra_joints_3d_global_mm.size(), 40u);
+  for (int i = 0; i < 40; ++i) {
+    EXPECT_LT((read->extra_joints_3d_global_mm[i] - pose.extra_joints_3d_global_mm[i]).norm(), 1e-9);
+    EXPECT_LT(read->extra_joint_rotations[i].angularDistance(pose.extra_joint_rotations[i]), 1e-5);
+  }
+  nlohmann::json bad = line;
+  bad["hand_joint_rotations"].erase(0);
+  const auto refused = PoseFromJson(bad, {"poses.jsonl", 2});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("hand_joint_rotations"), std::string::npos);
+}
+
 TEST(PoseJsonl, BadGroundAndContactsAreFieldErrors) {
   nlohmann::json given_without_plane = PoseToJson(MakePose(0));
   given_without_plane["ground"] = {{"state", "given"}, {"normal", nullptr}};

@@ -38,4 +38,23 @@ inline constexpr std::array<HumanoidBone, 16> kHumanoidBones = {{
     {"LeftFoot", kLeftAnkle},
 }};
 
+// Unity's 15 finger bones of a hand (HumanBodyBones: "Left" / "Right" + this name, e.g.
+// LeftThumbProximal … RightLittleDistal), each driven by the hand joint of skeleton/hand_topology.h
+// (its index in kHandJointName) whose rotation turns that bone: the thumb's three from its CMC, MCP
+// and IP (Unity's thumb "proximal" is the metacarpal), the other fingers' from MCP, PIP and DIP.
+// Unity's Hand bone is the wrist joint above (it turns the palm); the body's hand joint between
+// them (r_hand / l_hand, at the knuckles) has no rotation of its own when the fingers are fitted.
+struct HumanoidFingerBone {
+  std::string_view unity_name;  // Without the side.
+  int hand_joint;               // Index in kHandJointName.
+};
+
+inline constexpr std::array<HumanoidFingerBone, 15> kHumanoidFingerBones = {{
+    {"ThumbProximal", 0},  {"ThumbIntermediate", 1},  {"ThumbDistal", 2},
+    {"IndexProximal", 4},  {"IndexIntermediate", 5},  {"IndexDistal", 6},
+    {"MiddleProximal", 8}, {"MiddleIntermediate", 9}, {"MiddleDistal", 10},
+    {"RingProximal", 12},  {"RingIntermediate", 13},  {"RingDistal", 14},
+    {"LittleProximal", 16}, {"LittleIntermediate", 17}, {"LittleDistal", 18},
+}};
+
 }  // namespace vnect

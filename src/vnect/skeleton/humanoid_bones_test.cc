@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vnect/skeleton/hand_topology.h"
+
 namespace vnect {
 namespace {
 
@@ -41,6 +43,23 @@ TEST(HumanoidBones, EveryDrivenJointsParentIsDriven) {
   for (const HumanoidBone& bone : kHumanoidBones) {
     if (bone.joint == kRootJoint) continue;
     EXPECT_TRUE(driven.count(kJointParent[bone.joint])) << bone.unity_name;
+  }
+}
+
+// Each finger's three bones are driven proximal to distal by one chain of rotated hand joints (the
+// tips, which turn nothing, drive none), five fingers of three.
+TEST(HumanoidBones, FingerBonesFollowEachFingersChain) {
+  std::set<int> joints;
+  for (size_t b = 0; b < kHumanoidFingerBones.size(); ++b) {
+    const HumanoidFingerBone& bone = kHumanoidFingerBones[b];
+    EXPECT_TRUE(joints.insert(bone.hand_joint).second) << bone.unity_name;
+    EXPECT_NE(kHandJointName[bone.hand_joint].substr(kHandJointName[bone.hand_joint].size() - 3), "tip");
+    if (b % 3 == 0) {
+      EXPECT_EQ(kHandJointParent[bone.hand_joint], -1) << bone.unity_name;  // From the palm.
+    } else {
+      EXPECT_EQ(kHandJointParent[bone.hand_joint], kHumanoidFingerBones[b - 1].hand_joint)
+          << bone.unity_name;
+    }
   }
 }
 

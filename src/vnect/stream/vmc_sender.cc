@@ -8,6 +8,7 @@
 #include <lo/lo.h>
 
 #include "vnect/geometry/output_frames.h"
+#include "vnect/skeleton/hand_topology.h"
 
 namespace vnect {
 namespace {
@@ -89,6 +90,27 @@ VmcFrame ToVmcFrame(const SkeletonPose& pose, const Skeleton& skeleton,
           unity_rest_from_skeleton_rest.Direction(skeleton.rest_offset(joint)) / 1000.0;
     }
   }
+  if (!pose.hands_tracked.has_value() ||
+      pose.extra_joint_rotations.size() + kNumJoints != static_cast<size_t>(skeleton.num_joints())) {
+    return frame;
+  }
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    const std::string prefix = side == HandSide::kRight ? "Right" : "Left";
+    const int body_hand = side == HandSide::kRight ? kRightHand : kLeftHand;
+    for (const HumanoidFingerBone& bone : kHumanoidFingerBones) {
+      const int joint = HandJointId(side, bone.hand_joint);
+      Eigen::Vector3d offset_mm = skeleton.rest_offset(joint);
+      // A finger's first bone hangs from Unity's Hand bone (the wrist): the body's hand joint
+      // between them does not turn, so its offset adds on.
+      if (kHandJointParent[bone.hand_joint] < 0) offset_mm += skeleton.rest_offset(body_hand);
+      const Eigen::Matrix3d rotation =
+          pose.extra_joint_rotations[joint - kNumJoints].normalized().toRotationMatrix();
+      frame.fingers.push_back(
+          {prefix + std::string(bone.unity_name),
+           Eigen::Quaterniond(unity_rest_from_skeleton_rest.Rotation(rotation)),
+           unity_rest_from_skeleton_rest.Direction(offset_mm) / 1000.0});
+    }
+  }
   return frame;
 }
 
@@ -133,6 +155,10 @@ void VmcSender::Send(const SkeletonPose& pose, const Skeleton& skeleton,
       const std::string name(kHumanoidBones[b].unity_name);
       AddTransform(bundle, "/VMC/Ext/Bone/Pos", name.c_str(), frame.bone_positions_m[b],
                    frame.bone_rotations[b]);
+    }
+    for (const VmcFrame::Bone& bone : frame.fingers) {
+      AddTransform(bundle, "/VMC/Ext/Bone/Pos", bone.unity_name.c_str(), bone.position_m,
+                   bone.rotation);
     }
   }
   if (lo_send_bundle(static_cast<lo_address>(address_), bundle) < 0) {

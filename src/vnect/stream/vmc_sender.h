@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -39,6 +40,14 @@ struct VmcFrame {
   std::array<Eigen::Quaterniond, kHumanoidBones.size()> bone_rotations{};
   // Local position of each bone (its joint's rest offset from the parent joint), in that order.
   std::array<Eigen::Vector3d, kHumanoidBones.size()> bone_positions_m{};
+  // Unity's finger bones (kHumanoidFingerBones, the right hand's 15 then the left's) when the
+  // pose has fitted fingers (a skeleton with hands, skeleton/hand_topology.h); else empty.
+  struct Bone {
+    std::string unity_name;  // "RightThumbProximal" … "LeftLittleDistal".
+    Eigen::Quaterniond rotation;
+    Eigen::Vector3d position_m;  // From the parent bone (the Hand bone for a finger's first).
+  };
+  std::vector<Bone> fingers;
 };
 
 // Converts a fitted pose of `skeleton` (the skeleton it was fitted with: its rest pose is the

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "vnect/geometry/output_frames.h"
+#include "vnect/skeleton/hand_topology.h"
 #include "vnect/skeleton/kinematics.h"
 
 namespace vnect {
@@ -195,6 +196,67 @@ TEST(VmcSender, OscdumpReceivesRootAndEveryBoneOfTheGivenSkeleton) {
   char expected_z[32];
   std::snprintf(expected_z, sizeof(expected_z), "%f", static_cast<float>(frame.root_position_m.z()));
   EXPECT_NE(dump.find(expected_z), std::string::npos) << expected_z << "\n" << dump;
+}
+
+// A pose with fitted fingers sends Unity's 30 finger bones too, each received by oscdump with its
+// local position (the hand joint's rest offset in Unity's axes; a finger's first bone from the
+// wrist, through the body's hand joint) and rotation (the hand joint's, in Unity's axes).
+TEST(VmcSender, OscdumpReceivesEveryFingerBone) {
+  const int port = FreeUdpPort();
+  const std::string dump_path = std::string(::testing::TempDir()) + "/oscdump_fingers.txt";
+  const std::string pid_path = dump_path + ".pid";
+  const std::string command = "timeout 5 oscdump -L " + std::to_string(port) + " > " + dump_path +
+                              " 2>&1 & echo $! > " + pid_path;
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+
+  const Skeleton skeleton = Skeleton::Default(1700.0, BodyWithHandsTopology()).value();
+  std::mt19937 rng(5);
+  SkeletonPose pose = RandomPose(Skeleton::Default().value(), rng);
+  for (int j = kNumJoints; j < skeleton.num_joints(); ++j) {
+    pose.extra_joint_rotations.push_back(RandomRotation(rng, 0.8));
+  }
+  pose.hands_tracked = HandsTracked{.left = true, .right = false};
+  auto sender = VmcSender::Create({.host = "127.0.0.1", .port = port});
+  ASSERT_TRUE(sender.ok()) << sender.status().ToString();
+  (*sender)->Send(pose, skeleton, UnityFromCamera());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::system(("kill " + ReadFile(pid_path)).c_str());
+
+  const std::string dump = ReadFile(dump_path);
+  const VmcFrame frame = ToVmcFrame(pose, skeleton, UnityFromCamera());
+  ASSERT_EQ(frame.fingers.size(), 2 * kHumanoidFingerBones.size());
+  const FrameTransform unity = UnityFromCamera();
+  for (size_t f = 0; f < frame.fingers.size(); ++f) {
+    const VmcFrame::Bone& bone = frame.fingers[f];
+    const HandSide side = f < kHumanoidFingerBones.size() ? HandSide::kRight : HandSide::kLeft;
+    const HumanoidFingerBone& finger = kHumanoidFingerBones[f % kHumanoidFingerBones.size()];
+    EXPECT_EQ(bone.unity_name, std::string(side == HandSide::kRight ? "Right" : "Left") +
+                                   std::string(finger.unity_name));
+    const int joint = HandJointId(side, finger.hand_joint);
+    Eigen::Vector3d offset = skeleton.rest_offset(joint);
+    if (kHandJointParent[finger.hand_joint] < 0) {
+      offset += skeleton.rest_offset(side == HandSide::kRight ? kRightHand : kLeftHand);
+    }
+    EXPECT_LT((1000.0 * bone.position_m - unity.Direction(offset)).norm(), 1e-9) << bone.unity_name;
+    const Eigen::Matrix3d expected =
+        unity.Rotation(pose.extra_joint_rotations[joint - kNumJoints].toRotationMatrix());
+    EXPECT_LT(bone.rotation.angularDistance(Eigen::Quaterniond(expected)), 1e-9) << bone.unity_name;
+    char line[200];
+    std::snprintf(line, sizeof(line), "/VMC/Ext/Bone/Pos sfffffff \"%s\" %f %f %f %f %f %f %f",
+                  bone.unity_name.c_str(), static_cast<float>(bone.position_m.x()),
+                  static_cast<float>(bone.position_m.y()), static_cast<float>(bone.position_m.z()),
+                  static_cast<float>(bone.rotation.x()), static_cast<float>(bone.rotation.y()),
+                  static_cast<float>(bone.rotation.z()), static_cast<float>(bone.rotation.w()));
+    EXPECT_NE(dump.find(line), std::string::npos) << line << "\n" << dump;
+  }
+  // 16 body bones and 30 finger bones in the one bundle.
+  size_t bones = 0;
+  for (size_t at = dump.find("/VMC/Ext/Bone/Pos"); at != std::string::npos;
+       at = dump.find("/VMC/Ext/Bone/Pos", at + 1)) {
+    ++bones;
+  }
+  EXPECT_EQ(bones, kHumanoidBones.size() + 2 * kHumanoidFingerBones.size());
 }
 
 TEST(VmcSender, AnUnreachableOrSilentReceiverNeverHoldsUpTheSender) {

@@ -8,6 +8,7 @@
 
 #include "vnect/core/joints.h"
 #include "vnect/geometry/floor_frame.h"
+#include "vnect/skeleton/hand_topology.h"
 
 namespace vnect {
 namespace {
@@ -147,6 +148,39 @@ void DrawPlantedFeet(cv::Mat& image, const SkeletonPose& pose, const PinholeCame
   }
 }
 
+// The fitted fingers (SkeletonPose::extra_*, ids of skeleton/hand_topology.h) projected: each
+// finger's chain, and the palm as MediaPipe draws it (the wrist to the thumb's base, to the index
+// and little finger's knuckles, and the knuckles joined). A hand that is not seen (relaxed) grey.
+void DrawFittedHands(cv::Mat& image, const SkeletonPose& pose, const PinholeCamera& camera,
+                     int thickness) {
+  if (!pose.hands_tracked.has_value() ||
+      pose.extra_joints_3d_global_mm.size() != static_cast<size_t>(2 * kNumHandJoints)) {
+    return;
+  }
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    const bool right = side == HandSide::kRight;
+    const bool seen = right ? pose.hands_tracked->right : pose.hands_tracked->left;
+    const cv::Scalar colour = seen ? SideColour(right ? Side::kRight : Side::kLeft, 1.0)
+                                   : cv::Scalar(150, 150, 150);
+    const Eigen::Vector3d& wrist = pose.joints_3d_global_mm[right ? kRightWrist : kLeftWrist];
+    const auto joint = [&](int i) -> const Eigen::Vector3d& {
+      return i < 0 ? wrist : pose.extra_joints_3d_global_mm[HandJointId(side, i) - kNumJoints];
+    };
+    const auto bone = [&](int a, int b) {
+      const Eigen::Vector3d &pa = joint(a), &pb = joint(b);
+      if (pa.z() <= 1.0 || pb.z() <= 1.0) return;
+      const Eigen::Vector2d u = camera.ProjectDistorted(pa), v = camera.ProjectDistorted(pb);
+      cv::line(image, ToFixed(u.x(), u.y()), ToFixed(v.x(), v.y()), colour, thickness, cv::LINE_AA,
+               kShift);
+    };
+    for (int i = 0; i < kNumHandJoints; ++i) {
+      if (kHandJointParent[i] >= 0) bone(kHandJointParent[i], i);
+    }
+    for (int first : {0, 4, 16}) bone(-1, first);  // Wrist to thumb CMC, index and pinky MCP.
+    for (int mcp : {4, 8, 12}) bone(mcp, mcp + 4);  // Across the knuckles.
+  }
+}
+
 }  // namespace
 
 Status OverlayOptions::Validate() const {
@@ -185,6 +219,7 @@ cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeC
     auto in_front = [&](int j) { return pose.joints_3d_global_mm[j].z() > 1.0; };
     DrawSkeleton(image, project, in_front, thickness * 2 + 1, 0.55);
   }
+  if (tracked && camera != nullptr) DrawFittedHands(image, pose, *camera, std::max(1, thickness / 2));
   if (tracked && camera != nullptr && pose.contacts.has_value()) {
     DrawPlantedFeet(image, pose, *camera, thickness);
   }

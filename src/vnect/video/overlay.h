@@ -30,7 +30,8 @@ struct OverlayOptions {
 // fitted skeleton's projection when `camera` is given (through its lens distortion, as the image
 // was taken: PinholeCamera::ProjectDistorted), a small view of the fitted 3D skeleton, and a line
 // with the frame index and tracking state. Untracked frames get only the status line. Right-side
-// bones are drawn red, left-side blue, the spine green. Once the floor is known (the pose has a
+// bones are drawn red, left-side blue, the spine green; fitted fingers (a fit with hands) thin, in
+// their side's colour, grey where the hand is not seen. Once the floor is known (the pose has a
 // world_from_camera) and with `camera`: the floor grid (kFloorGridColour) on the real floor, a
 // standing toe joint's height (floor_frame.h, kToeJointHeightMm) under the toe-joint plane, fixed
 // in the floor frame, around the person; and a ring (kPlantedFootColour) on each planted foot

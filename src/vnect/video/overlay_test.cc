@@ -1,9 +1,16 @@
 #include "vnect/video/overlay.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "vnect/geometry/floor_frame.h"
+#include "vnect/io/pose_jsonl.h"
+#include "vnect/skeleton/hand_topology.h"
 
 namespace vnect {
 namespace {
@@ -168,6 +175,86 @@ TEST(DrawOverlay, DrawsTheFloorGridWhereTheFloorProjectsAndRingsPlantedFeet) {
   EXPECT_GT(PixelsOfColourNear(drawn, r_toe, 8, kPlantedFootColour), 10);
   EXPECT_EQ(PixelsOfColourNear(drawn, l_toe, 8, kPlantedFootColour), 0);
   EXPECT_EQ(PixelsOfColourNear(without_floor, r_toe, 8, kPlantedFootColour), 0);
+}
+
+// Fitted fingers: each hand's bones in its side's colour when seen, grey when not (relaxed).
+TEST(DrawOverlay, DrawsTheFittedFingersInTheirSidesColourOrGreyWhenNotSeen) {
+  const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, 640, 480).value();
+  SkeletonPose pose;
+  pose.state = TrackingState::kTracked;
+  pose.root_mm = Eigen::Vector3d(0, 0, 1000);
+  pose.joints_3d_global_mm.fill(Eigen::Vector3d(0, 0, 1000));
+  pose.joints_3d_global_mm[kRightWrist] = Eigen::Vector3d(-200, 0, 1000);
+  pose.joints_3d_global_mm[kLeftWrist] = Eigen::Vector3d(200, 0, 1000);
+  // Each hand's 20 joints straight out from the wrist, 5 mm apart, one finger above the other.
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    const double out = side == HandSide::kRight ? -1.0 : 1.0;
+    const Eigen::Vector3d& wrist = pose.joints_3d_global_mm[side == HandSide::kRight ? kRightWrist : kLeftWrist];
+    for (int i = 0; i < kNumHandJoints; ++i) {
+      pose.extra_joints_3d_global_mm.push_back(
+          wrist + Eigen::Vector3d(out * (30.0 + 20.0 * (i % 4)), 15.0 * (i / 4 - 2), 0.0));
+    }
+  }
+  pose.hands_tracked = HandsTracked{.left = false, .right = true};
+  OverlayOptions options;
+  options.inset_fraction = 0.0;
+  const cv::Mat black(480, 640, CV_8UC3, cv::Scalar::all(0));
+  const cv::Mat drawn = DrawOverlay(black, pose, &camera, options);
+  // The middle of each hand's index finger (joints 4 → 5).
+  const auto pixel_between = [&](HandSide side, int a, int b) {
+    const Eigen::Vector3d mid = 0.5 * (pose.extra_joints_3d_global_mm[HandJointId(side, a) - kNumJoints] +
+                                       pose.extra_joints_3d_global_mm[HandJointId(side, b) - kNumJoints]);
+    const Eigen::Vector2d px = camera.Project<double>(mid);
+    // The brightest pixel around it (the 1 px line is anti-aliased across two rows).
+    cv::Vec3b brightest(0, 0, 0);
+    for (int dy = -3; dy <= 3; ++dy) {
+      for (int dx = -3; dx <= 3; ++dx) {
+        const cv::Vec3b p = drawn.at<cv::Vec3b>(static_cast<int>(px.y()) + dy, static_cast<int>(px.x()) + dx);
+        if (p[0] + p[1] + p[2] > brightest[0] + brightest[1] + brightest[2]) brightest = p;
+      }
+    }
+    return brightest;
+  };
+  const cv::Vec3b right = pixel_between(HandSide::kRight, 4, 5);
+  EXPECT_GT(right[2], 150);  // Red (BGR): the right side's colour.
+  EXPECT_LT(right[0], 100);
+  const cv::Vec3b left = pixel_between(HandSide::kLeft, 4, 5);
+  // Grey (dimmed by the 1 px line's anti-aliasing): the left hand is not seen.
+  EXPECT_GT(left[0], 80);
+  EXPECT_NEAR(left[0], left[1], 10);
+  EXPECT_NEAR(left[1], left[2], 10);
+}
+
+// For looking at: with VNECT_OVERLAY_POSES (pose lines of `vnect fit` with hands on the shared
+// video's every 5th frame, tests/fingers_fit_test.sh), VNECT_OVERLAY_VIDEO and VNECT_OVERLAY_DIR
+// set, draws each pose line's overlay onto its video frame (line k on frame 5k) and writes
+// overlay_NNNNN.png there; checks that every frame with a seen hand got finger pixels.
+TEST(DrawOverlay, FittedFingersOnTheSharedVideo) {
+  const char* poses_path = std::getenv("VNECT_OVERLAY_POSES");
+  const char* video_path = std::getenv("VNECT_OVERLAY_VIDEO");
+  const char* dir = std::getenv("VNECT_OVERLAY_DIR");
+  if (poses_path == nullptr || video_path == nullptr || dir == nullptr) {
+    GTEST_SKIP() << "VNECT_OVERLAY_POSES, VNECT_OVERLAY_VIDEO and VNECT_OVERLAY_DIR not set";
+  }
+  const StatusOr<std::vector<SkeletonPose>> poses = ReadPoses(poses_path);
+  ASSERT_TRUE(poses.ok()) << poses.status().ToString();
+  cv::VideoCapture video(video_path);
+  ASSERT_TRUE(video.isOpened()) << video_path;
+  OverlayOptions options;
+  for (size_t k = 0; k < poses->size(); ++k) {
+    const SkeletonPose& pose = (*poses)[k];
+    cv::Mat frame;
+    video.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(5 * k));
+    ASSERT_TRUE(video.read(frame)) << "frame " << 5 * k;
+    const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, frame.cols, frame.rows).value();
+    const cv::Mat drawn = DrawOverlay(frame, pose, &camera, options);
+    char name[64];
+    std::snprintf(name, sizeof(name), "/overlay_%05zu.png", 5 * k);
+    ASSERT_TRUE(cv::imwrite(std::string(dir) + name, drawn));
+    if (pose.hands_tracked && (pose.hands_tracked->left || pose.hands_tracked->right)) {
+      EXPECT_GT(ChangedPixels(frame, drawn, cv::Rect(0, 0, frame.cols, frame.rows)), 0);
+    }
+  }
 }
 
 TEST(OverlayOptions, Validates) {
