@@ -50,7 +50,7 @@ for _ in $(seq 50); do
   sleep 0.1
 done
 SCREENSHOT=${VRM_SCREENSHOT:-} CHROMIUM=$CHROMIUM node "$JS/check_viewer.mjs" \
-  "http://127.0.0.1:$HTTP_PORT/tools/web/viewer.html?vrm=/mannequin.vrm" "$PORT" 20 floor vrm
+  "http://127.0.0.1:$HTTP_PORT/tools/web/viewer.html?vrm=/mannequin.vrm" "$PORT" 20 floor,vrm
 wait "$FILE_PAGE_PID" || fail "the viewer from file:// (above)"
 interrupt_and_expect_clean_exit "$RUN_PID" "$WORK/run.err"
 echo "PASSED"

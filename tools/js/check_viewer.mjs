@@ -1,19 +1,26 @@
 // Opens tools/web/viewer.html in headless Chromium against a running `vnect run --websocket PORT`
 // and checks what a user would see: the page connects, receives pose lines, logs no error, and
-// draws an upright, person-sized skeleton, and the grey mannequin in the same pose to its right. With `floor`, it also waits for a pose line whose floor
-// is known and checks that the floor grid is drawn under the skeleton: its rows span the
-// skeleton's lowest row (the feet stand on it).
-// With `vrm` (after `floor`; VIEWER_HTML an http:// URL of the page with &vrm=… in it), it also
-// waits for the page to show that VRM avatar, and the mannequin check looks at it.
-// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [floor [vrm]]   (env CHROMIUM: the browser
-// binary, default /usr/bin/chromium; env SCREENSHOT: also save what the page shows there, a .png).
-// Exit 0 = all checks hold; 1 = a check failed (the reason on stderr).
+// draws an upright, person-sized skeleton, and the grey mannequin in the same pose to its right.
+// MODES is a comma-separated list, or - for none:
+// * floor: also waits for a pose line whose floor is known and checks that the floor grid is
+//   drawn under the skeleton: its rows span the skeleton's lowest row (the feet stand on it);
+// * vrm (after floor; VIEWER_HTML an http:// URL of the page with &vrm=… in it): also waits for the
+//   page to show that VRM avatar, and the mannequin check looks at it;
+// * hands: also checks that fitted fingers are drawn (the hand colour, both hands).
+// With REPLAY.jsonl, the page's WebSocket is answered by Playwright with that file's pose lines
+// (30 a second) instead of a running server.
+// Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [MODES [REPLAY.jsonl]]   (env CHROMIUM:
+// the browser binary, default /usr/bin/chromium; env SCREENSHOT: also save what the page shows
+// there, a .png). Exit 0 = all checks hold; 1 = a check failed (the reason on stderr).
 import { chromium } from 'playwright-core';
+import { readFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 
-const [viewerPath, port, minFramesArg, floorArg, vrmArg] = process.argv.slice(2);
-const wantFloor = floorArg === 'floor';
-const wantVrm = vrmArg === 'vrm';
+const [viewerPath, port, minFramesArg, modesArg, replayFile] = process.argv.slice(2);
+const modes = new Set((modesArg || '-').split(','));
+const wantFloor = modes.has('floor');
+const wantVrm = modes.has('vrm');
+const wantHands = modes.has('hands');
 if (!viewerPath || !port || !minFramesArg) {
   console.error('usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES');
   process.exit(2);
@@ -30,6 +37,10 @@ const MIN_HEIGHT_FRACTION = 0.4;
 // MANNEQUIN_RGB shaded 0.7..1), below the status line; its bones are 10 to 50 px wide here.
 const MIN_MANNEQUIN_PIXELS = 3000;
 const STATUS_ROWS = 30;
+const HAND_RGB = [0xff, 0x44, 0xcc];  // viewer.html's HAND_COLOUR.
+// Hand pixels expected at least: two hands of 25 lines 2 px wide, a few px long each at a full
+// body's scale (the shared video's fit: 125).
+const MIN_HAND_PIXELS = 60;
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -43,6 +54,15 @@ try {
     if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
   });
   page.on('pageerror', error => problems.push(`page error: ${error.message}`));
+  if (replayFile) {
+    const lines = readFileSync(replayFile, 'utf8').split('\n').filter(Boolean);
+    await page.routeWebSocket(/.*/, ws => {
+      let next = 0;
+      const timer = setInterval(() => {
+        if (next < lines.length) ws.send(lines[next++]); else clearInterval(timer);
+      }, 33);
+    });
+  }
   const pageUrl = /^https?:/.test(viewerPath) ? new URL(viewerPath) : pathToFileURL(viewerPath);
   pageUrl.searchParams.set('port', port);
   const url = pageUrl.href;
@@ -114,6 +134,13 @@ try {
     } else if (drawing.bottom < floor.top || drawing.bottom > floor.bottom) {
       problems.push(`the skeleton's lowest row ${drawing.bottom} is not on the floor grid ` +
                     `(rows ${floor.top}..${floor.bottom})`);
+    }
+  }
+  if (wantHands) {
+    const hands = await scan(HAND_RGB);
+    console.log(`hands: ${hands.count} finger pixels spanning rows ${hands.top}..${hands.bottom}`);
+    if (hands.count < MIN_HAND_PIXELS) {
+      problems.push(`${hands.count} finger pixels, expected at least ${MIN_HAND_PIXELS}`);
     }
   }
   if (fraction < MIN_HEIGHT_FRACTION) {

@@ -6,6 +6,7 @@ vnect_module(io
     bvh_writer.cc
     gltf_model.cc
     gltf_writer.cc
+    fitted_hands_json.cc
     hands_json.cc
     jsonl.cc
     mannequin_mesh.cc
