@@ -1,16 +1,19 @@
 // `vnect detect --image IMG [--model lite|full|heavy|vnect:DESC.json] [--json out.json]
-// [--draw out.png]`: runs the BlazePose GHUM regressor on one photo (detector every time, as
-// MediaPipe's static mode) and writes the 21 joints and the 33 landmarks (docs/blazepose.md has the
-// JSON format); with a location-map network (docs/location_map.md) the 21 joints and the box.
+// [--draw out.png] [--max-people N]`: runs the BlazePose GHUM regressor on one photo (detector
+// every time, as MediaPipe's static mode) and writes the 21 joints and the 33 landmarks
+// (docs/blazepose.md has the JSON format), of up to N people (docs/data_formats.md); with a
+// location-map network (docs/location_map.md, one person) the 21 joints and the box.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "command_registry.h"
 #include "vnect/pipeline/regressor_factory.h"
@@ -75,6 +78,14 @@ Status WriteDrawing(const cv::Mat& drawing, const std::string& draw_path) {
   return OkStatus();
 }
 
+// The 21 joints of one BlazePose result.
+PersonEstimate JointsOf(const blazepose::BlazePoseResult& result) {
+  PersonEstimate person;
+  blazepose::LandmarksToJoints(result.landmarks, result.world_landmarks, &person.keypoints_2d,
+                               &person.joints_3d_mm);
+  return person;
+}
+
 nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult& result,
                           const PersonEstimate* person) {
   nlohmann::json j = JointsJson(image, person);
@@ -90,17 +101,60 @@ nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult
   return j;
 }
 
+// Several people (--max-people > 1): {"image_size", "people": [{"id", …the single-person
+// fields but "image_size" and "detected"…}]}; the drawing has everyone, each with their id.
+Status RunPeople(const std::string& image_path, const cv::Mat& image,
+                 const std::vector<blazepose::BlazePosePerson>& people,
+                 const std::string& json_path, const std::string& draw_path) {
+  nlohmann::json j;
+  j["image_size"] = {image.cols, image.rows};
+  j["people"] = nlohmann::json::array();
+  cv::Mat drawing = image;
+  for (const blazepose::BlazePosePerson& person : people) {
+    const PersonEstimate joints = JointsOf(person.result);
+    nlohmann::json fields = ResultJson(image, person.result, &joints);
+    fields.erase("image_size");
+    fields.erase("detected");
+    fields["id"] = person.id;
+    fields["detector_score"] = person.result.detection ? person.result.detection->score : 0.0f;
+    fields["pose_presence"] = person.result.pose_presence;
+    j["people"].push_back(std::move(fields));
+    if (draw_path.empty()) continue;
+    drawing = blazepose::DrawBlazePose(drawing, person.result, joints.keypoints_2d);
+    const auto bounds = std::minmax_element(
+        person.result.landmarks.begin(), person.result.landmarks.end(),
+        [](const blazepose::Landmark& a, const blazepose::Landmark& b) { return a.y < b.y; });
+    const float left = std::min_element(person.result.landmarks.begin(),
+                                        person.result.landmarks.end(),
+                                        [](const auto& a, const auto& b) { return a.x < b.x; })->x;
+    const cv::Point origin(static_cast<int>(std::max(0.0f, left)),
+                           static_cast<int>(std::max(16.0f, bounds.first->y - 8)));
+    const double scale = std::max(0.5, image.rows / 800.0);
+    cv::putText(drawing, "id " + std::to_string(person.id), origin, cv::FONT_HERSHEY_SIMPLEX, scale,
+                cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
+    cv::putText(drawing, "id " + std::to_string(person.id), origin, cv::FONT_HERSHEY_SIMPLEX, scale,
+                PersonColour(person.id), 2, cv::LINE_AA);
+  }
+  if (!json_path.empty()) VNECT_RETURN_IF_ERROR(WriteJson(j, json_path));
+  if (!draw_path.empty()) VNECT_RETURN_IF_ERROR(WriteDrawing(drawing, draw_path));
+  std::printf("%s: %zu %s found, %dx%d\n", image_path.c_str(), people.size(),
+              people.size() == 1 ? "person" : "people", image.cols, image.rows);
+  return OkStatus();
+}
+
 Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& options,
            const std::string& json_path, const std::string& draw_path) {
   VNECT_ASSIGN_OR_RETURN(const cv::Mat image, ReadImage(image_path));
   VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(options));
-  VNECT_ASSIGN_OR_RETURN(const blazepose::BlazePoseResult result,
-                         regressor->ProcessFrame(image, /*timestamp_us=*/0));
-  PersonEstimate person;
-  if (result.detected) {
-    blazepose::LandmarksToJoints(result.landmarks, result.world_landmarks, &person.keypoints_2d,
-                                 &person.joints_3d_mm);
+  SequentialRunner sequential;
+  VNECT_ASSIGN_OR_RETURN(const std::vector<blazepose::BlazePosePerson> people,
+                         regressor->ProcessPeople(image, /*timestamp_us=*/0, sequential));
+  if (options.people.max_people > 1) {
+    return RunPeople(image_path, image, people, json_path, draw_path);
   }
+  const blazepose::BlazePoseResult result =
+      people.empty() ? blazepose::BlazePoseResult{} : people.front().result;
+  const PersonEstimate person = result.detected ? JointsOf(result) : PersonEstimate{};
   const PersonEstimate* found = result.detected ? &person : nullptr;
   if (!json_path.empty()) VNECT_RETURN_IF_ERROR(WriteJson(ResultJson(image, result, found), json_path));
   if (!draw_path.empty()) {
@@ -152,7 +206,7 @@ Status RunLocationMap(const std::string& image_path, const std::string& spec,
 }
 
 int RunDetect(int argc, char** argv) {
-  CLI::App app("Find one person in a photo with BlazePose GHUM: 21 joints (2D px + 3D mm) and "
+  CLI::App app("Find people in a photo with BlazePose GHUM: 21 joints (2D px + 3D mm) and "
                "MediaPipe's 33 landmarks.");
   std::string image_path, model_name = "full", json_path, draw_path;
   blazepose::BlazePoseOptions options;
@@ -170,19 +224,24 @@ int RunDetect(int argc, char** argv) {
                  "or the checkout's models/)")
       ->capture_default_str();
   app.add_option("--threads", options.num_threads, "inference threads")->capture_default_str();
+  app.add_option("--max-people", options.people.max_people,
+                 "find up to N people (BlazePose); above 1 the JSON lists them as \"people\" "
+                 "with their ids")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   Status status;
-  if (model_name.rfind("vnect:", 0) == 0) {
+  if (auto spec = ParseRegressorSpec(model_name); !spec.ok()) {
+    status = spec.status();
+  } else if (Status people = CheckMaxPeople(*spec, options.people.max_people); !people.ok()) {
+    status = people;
+  } else if (model_name.rfind("vnect:", 0) == 0) {
     const RegressorFactoryOptions factory_options{.model_dir = options.model_dir,
                                                   .num_threads = options.num_threads};
     status = RunLocationMap(image_path, model_name, factory_options, json_path, draw_path);
-  } else if (auto model = blazepose::LandmarkModelFromName(model_name); model.has_value()) {
-    options.model = *model;
-    status = Run(image_path, options, json_path, draw_path);
   } else {
-    status = InvalidArgumentError("--model '" + model_name +
-                                  "': expected lite, full, heavy or vnect:DESC.json");
+    options.model = *blazepose::LandmarkModelFromName(model_name);
+    status = Run(image_path, options, json_path, draw_path);
   }
   if (!status.ok()) {
     std::fprintf(stderr, "vnect detect: %s\n", status.ToString().c_str());
@@ -193,7 +252,7 @@ int RunDetect(int argc, char** argv) {
 
 }  // namespace
 
-VNECT_REGISTER_COMMAND("detect", "find one person's joints (and BlazePose's landmarks) in a photo",
+VNECT_REGISTER_COMMAND("detect", "find people's joints (and BlazePose's landmarks) in a photo",
                        RunDetect);
 
 }  // namespace vnect::app

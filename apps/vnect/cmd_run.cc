@@ -89,6 +89,10 @@ int RunRun(int argc, char** argv) {
                  "source tree's models/)");
   app.add_option("--threads", options.regressor.num_threads, "inference threads")
       ->capture_default_str();
+  app.add_option("--max-people", options.max_people,
+                 "follow up to N people at once (BlazePose), each with their own id and skeleton; "
+                 "above 1 the outputs take their several-people forms (docs/data_formats.md)")
+      ->capture_default_str();
   auto* camera = app.add_option("--camera", options.camera_path,
                                 "OpenCV calibration YAML/XML (camera_matrix, image size; "
                                 "optional floor: a known floor)");
@@ -131,6 +135,8 @@ int RunRun(int argc, char** argv) {
                  "in the camera's frame")
       ->check(CLI::IsMember({"world", "camera"}))
       ->capture_default_str();
+  app.add_option("--vmc-person", options.outputs.vmc_person,
+                 "with --max-people above 1: the id --vmc streams (default: the lowest id in view)");
   int websocket_port = -1;
   app.add_option("--websocket", websocket_port,
                  "serve pose lines to WebSocket clients on this port (tools/web/viewer.html)");

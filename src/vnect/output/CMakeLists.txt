@@ -1,8 +1,8 @@
 # FrameResult and the sinks (FrameSink: JSON Lines, BVH, overlay video, window, VMC, WebSocket).
 # Below pipeline/ in the layering: a sink can use only what the frame result carries.
 vnect_module(output
-  SOURCES bvh_sink.cc jsonl_sink.cc overlay_sink.cc run_outputs.cc single_person.cc sink_list.cc
-          vmc_sink.cc websocket_sink.cc
+  SOURCES bvh_sink.cc jsonl_sink.cc overlay_sink.cc people_bvh_sink.cc people_line.cc
+          run_outputs.cc single_person.cc sink_list.cc vmc_sink.cc websocket_sink.cc
   PUBLIC_DEPS vnect_core vnect_geometry vnect_skeleton vnect_regressor vnect_io vnect_stream
               vnect_video
   PRIVATE_DEPS opencv_highgui)

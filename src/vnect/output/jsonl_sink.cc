@@ -1,17 +1,23 @@
 #include "vnect/output/jsonl_sink.h"
 
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/output/people_line.h"
 #include "vnect/output/single_person.h"
 
 namespace vnect {
 
-StatusOr<std::unique_ptr<JsonlSink>> JsonlSink::Open(const std::string& path) {
+StatusOr<std::unique_ptr<JsonlSink>> JsonlSink::Open(const std::string& path,
+                                                     bool several_people) {
   VNECT_ASSIGN_OR_RETURN(AtomicOutputFile file, AtomicOutputFile::Open(path));
-  return std::unique_ptr<JsonlSink>(new JsonlSink(std::move(file)));
+  return std::unique_ptr<JsonlSink>(new JsonlSink(std::move(file), several_people));
 }
 
 Status JsonlSink::Write(const FrameResult& result) {
-  WritePoseLine(SinglePersonPose(result), file_.stream());
+  if (several_people_) {
+    file_.stream() << PeopleLineJson(result).dump() << '\n';
+  } else {
+    WritePoseLine(SinglePersonPose(result), file_.stream());
+  }
   return file_.WriteStatus().WithContext("--json");
 }
 

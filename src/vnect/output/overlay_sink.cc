@@ -7,19 +7,36 @@
 #include "vnect/output/single_person.h"
 
 namespace vnect {
+namespace {
+
+// The frame as both overlay sinks draw it: the single-person overlay, or everyone's.
+cv::Mat DrawFrame(const FrameResult& result, const OverlayOptions& options, bool several_people) {
+  if (!several_people) {
+    return DrawOverlay(result.frame.bgr, SinglePersonPose(result), result.camera.get(), options);
+  }
+  std::vector<OverlayPerson> people;
+  for (const PersonResult& person : result.people) {
+    people.push_back(OverlayPerson{.id = person.track_id, .pose = &person.pose});
+  }
+  return DrawPeopleOverlay(result.frame.bgr, result.frame.index, people, result.camera.get(),
+                           options);
+}
+
+}  // namespace
 
 StatusOr<std::unique_ptr<OverlayVideoSink>> OverlayVideoSink::Open(const std::string& path,
                                                                    const StreamInfo& stream,
-                                                                   const OverlayOptions& options) {
+                                                                   const OverlayOptions& options,
+                                                                   bool several_people) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<VideoFileWriter> writer,
                          VideoFileWriter::Open(path, stream.fps, stream.frame_size));
-  return std::unique_ptr<OverlayVideoSink>(new OverlayVideoSink(path, std::move(writer), options));
+  return std::unique_ptr<OverlayVideoSink>(
+      new OverlayVideoSink(path, std::move(writer), options, several_people));
 }
 
 Status OverlayVideoSink::Write(const FrameResult& result) {
-  return writer_->Write(
-      DrawOverlay(result.frame.bgr, SinglePersonPose(result), result.camera.get(), options_));
+  return writer_->Write(DrawFrame(result, options_, several_people_));
 }
 
 Status OverlayVideoSink::Finish() {
@@ -45,10 +62,11 @@ Status CheckDisplayAvailable() {
 }
 
 StatusOr<std::unique_ptr<WindowSink>> WindowSink::Open(const std::string& title,
-                                                       const OverlayOptions& options) {
+                                                       const OverlayOptions& options,
+                                                       bool several_people) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   VNECT_RETURN_IF_ERROR(CheckDisplayAvailable());
-  return std::unique_ptr<WindowSink>(new WindowSink(title, options));
+  return std::unique_ptr<WindowSink>(new WindowSink(title, options, several_people));
 }
 
 WindowSink::~WindowSink() {
@@ -56,8 +74,7 @@ WindowSink::~WindowSink() {
 }
 
 Status WindowSink::Write(const FrameResult& result) {
-  const cv::Mat picture =
-      DrawOverlay(result.frame.bgr, SinglePersonPose(result), result.camera.get(), options_);
+  const cv::Mat picture = DrawFrame(result, options_, several_people_);
   if (!window_open_) {
     cv::namedWindow(title_, cv::WINDOW_AUTOSIZE);
     window_open_ = true;

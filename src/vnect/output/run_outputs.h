@@ -36,6 +36,11 @@ struct RunOutputsOptions {
   bool vmc_floor_frame = true;
   // Serve every pose line to WebSocket clients; unset = none.
   std::optional<WebSocketServerOptions> websocket;
+  // People followed at once (--max-people). Above 1 every output takes its several-people form
+  // (docs/data_formats.md): people lines, one BVH per person (out.<id>.bvh), everyone drawn.
+  int max_people = 1;
+  // The person VMC streams when several are followed (--vmc-person); unset = the lowest id in view.
+  std::optional<int> vmc_person;
 
   Status Validate() const;
   bool HasOutput() const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,12 @@ namespace vnect {
 // avatar stands on Unity's ground, upright whatever the camera's pitch) once the floor is known;
 // until then, or without `floor_frame`, in UnityFromCamera(). A live stream cannot hold frames
 // back as the BVH sink does, so the avatar moves once, from the camera's frame to the floor's, when
-// the floor becomes known.
+// the floor becomes known. Of several people it sends one: the one with `person_id`, else the one
+// in view with the lowest id.
 class VmcSink : public FrameSink {
  public:
-  static StatusOr<std::unique_ptr<VmcSink>> Open(const VmcSenderOptions& options, bool floor_frame);
+  static StatusOr<std::unique_ptr<VmcSink>> Open(const VmcSenderOptions& options, bool floor_frame,
+                                                 std::optional<int> person_id = std::nullopt);
 
   Status Write(const FrameResult& result) override;
   Status Finish() override { return OkStatus(); }
@@ -30,11 +33,12 @@ class VmcSink : public FrameSink {
   }
 
  private:
-  VmcSink(std::unique_ptr<VmcSender> sender, bool floor_frame)
-      : sender_(std::move(sender)), floor_frame_(floor_frame) {}
+  VmcSink(std::unique_ptr<VmcSender> sender, bool floor_frame, std::optional<int> person_id)
+      : sender_(std::move(sender)), floor_frame_(floor_frame), person_id_(person_id) {}
 
   std::unique_ptr<VmcSender> sender_;
   bool floor_frame_;
+  std::optional<int> person_id_;
   FrameTransform unity_from_camera_ = UnityFromCamera();  // The last tracked frame's.
 };
 

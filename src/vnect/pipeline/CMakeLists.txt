@@ -1,13 +1,13 @@
 # The per-frame pipeline: source → regressor → back end → sinks; the only module with threads.
 vnect_module(pipeline
   SOURCES cnn_tracker_options.cc frame_processor.cc latency_stats.cc pipeline.cc regressor_factory.cc
-          run_job.cc
+          run_job.cc worker_pool.cc
   PUBLIC_DEPS vnect_core vnect_video vnect_regressor vnect_output vnect_fitting vnect_geometry
               vnect_blazepose vnect_location_map Threads::Threads)
 target_compile_definitions(vnect_pipeline PRIVATE VNECT_DEFAULT_MODEL_DIR="${VNECT_MODEL_DIR}")
 
 vnect_test(pipeline_test
-  SOURCES bounded_queue_test.cc frame_processor_test.cc pipeline_test.cc
+  SOURCES bounded_queue_test.cc frame_processor_test.cc pipeline_test.cc worker_pool_test.cc
   DEPS vnect_pipeline vnect_io)
 
 # The whole job on the shared video with the real models (tracking, outputs, jitter).

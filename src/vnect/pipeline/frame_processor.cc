@@ -42,14 +42,19 @@ FrameProcessor::FrameProcessor(std::unique_ptr<PoseRegressor> regressor,
       camera_(std::make_shared<const PinholeCamera>(unused_back_end_->camera())) {}
 
 Status FrameProcessor::Process(FrameResult& result) {
+  SequentialRunner sequential;
+  return Process(result, sequential);
+}
+
+Status FrameProcessor::Process(FrameResult& result, ParallelRunner& runner) {
   const Frame& frame = result.frame;
   Stopwatch watch;
   VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> estimates,
-                         regressor_->Process(frame.bgr, frame.timestamp_us));
+                         regressor_->ProcessWith(frame.bgr, frame.timestamp_us, runner));
   result.times.regressor_us = watch.ElapsedMicros();
-  result.times.back_end_us = 0;
   result.people.clear();
   result.people.reserve(estimates.size());
+  std::vector<Track*> tracks;
   for (PersonEstimate& estimate : estimates) {
     const int id = estimate.track_id;
     if (std::any_of(result.people.begin(), result.people.end(),
@@ -57,11 +62,20 @@ Status FrameProcessor::Process(FrameResult& result) {
       return InternalError(regressor_->name() + " gave track id " + std::to_string(id) +
                            " to two people in one frame");
     }
-    VNECT_ASSIGN_OR_RETURN(Track * track, TrackFor(id));
+    VNECT_ASSIGN_OR_RETURN(tracks.emplace_back(), TrackFor(id, estimate.new_person));
     PersonResult& person = result.people.emplace_back();
     person.track_id = id;
     person.estimate = std::move(estimate);
-    VNECT_RETURN_IF_ERROR(Fit(frame, *track, person, result.times.back_end_us));
+  }
+  // Each person's back end touches only their track and result: side by side.
+  const int n = static_cast<int>(tracks.size());
+  std::vector<Status> fits(n);
+  std::vector<int64_t> fit_us(n, 0);
+  runner.Run(n, [&](int i, int) { fits[i] = Fit(frame, *tracks[i], result.people[i], fit_us[i]); });
+  result.times.back_end_us = 0;
+  for (int i = 0; i < n; ++i) {
+    VNECT_RETURN_IF_ERROR(fits[i]);
+    result.times.back_end_us += fit_us[i];
   }
   LoseAbsent(result.people);
   result.new_person_skeleton = new_person_skeleton_;
@@ -69,9 +83,9 @@ Status FrameProcessor::Process(FrameResult& result) {
   return OkStatus();
 }
 
-StatusOr<FrameProcessor::Track*> FrameProcessor::TrackFor(int id) {
+StatusOr<FrameProcessor::Track*> FrameProcessor::TrackFor(int id, bool new_person) {
   auto it = tracks_.find(id);
-  if (it != tracks_.end()) return &it->second;
+  if (it != tracks_.end() && !new_person) return &it->second;
   Track track;
   if (unused_back_end_ != nullptr) {
     track.back_end = std::move(unused_back_end_);
@@ -79,7 +93,9 @@ StatusOr<FrameProcessor::Track*> FrameProcessor::TrackFor(int id) {
     VNECT_ASSIGN_OR_RETURN(track.back_end, make_back_end_());
     if (track.back_end == nullptr) return InternalError("the back-end factory gave nothing");
   }
-  return &tracks_.emplace(id, std::move(track)).first->second;
+  Track& made = tracks_[id];
+  made = std::move(track);
+  return &made;
 }
 
 Status FrameProcessor::Fit(const Frame& frame, Track& track, PersonResult& person,
@@ -93,7 +109,7 @@ Status FrameProcessor::Fit(const Frame& frame, Track& track, PersonResult& perso
   observation.joints_3d_mm = estimate.joints_3d_mm;
   Stopwatch watch;
   VNECT_ASSIGN_OR_RETURN(person.pose, track.back_end->Process(observation));
-  back_end_us += watch.ElapsedMicros();
+  back_end_us = watch.ElapsedMicros();
   SkeletonPose& pose = person.pose;
   pose.frame = frame.index;
   pose.timestamp_us = frame.timestamp_us;

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 
+#include "vnect/core/parallel_runner.h"
 #include "vnect/core/status.h"
 #include "vnect/output/frame_result.h"
 #include "vnect/pipeline/pose_back_end.h"
@@ -17,8 +18,11 @@ namespace vnect {
 // fits them is kDetected when the regressor (re)found them by a full-image detection, else
 // kTracked; a tracked person absent from a frame is lost: their back end is reset (its filters and
 // warm start would otherwise pull the pose after their return towards the one before; the
-// skeleton, calibrated or not, is kept) and a loss is counted. Thread-free and
-// thread-compatible: the pipeline calls it from one thread.
+// skeleton, calibrated or not, is kept) and a loss is counted. An id the regressor marks
+// new_person (its previous holder gone for good) starts again with a new back end. People are
+// independent: their network passes and back ends run side by side on the workers of the
+// ParallelRunner the pipeline gives, if any. Thread-free and thread-compatible: the pipeline calls
+// it from one thread.
 class FrameProcessor {
  public:
   // Makes one back end at once, so that a bad back-end option fails before the first frame; it
@@ -30,6 +34,8 @@ class FrameProcessor {
   // new person's skeleton, the camera, and the regressor's and back ends' times. A regressor that
   // gives one track id twice in a frame is an internal error.
   Status Process(FrameResult& result);
+  // The same, with the people's work spread over `runner`'s workers.
+  Status Process(FrameResult& result, ParallelRunner& runner);
 
   // Forgets everyone: the regressor searches the whole image again and every track and its back
   // end are dropped, so whoever is found next starts afresh with the default skeleton.
@@ -49,10 +55,10 @@ class FrameProcessor {
   FrameProcessor(std::unique_ptr<PoseRegressor> regressor, BackEndFactory make_back_end,
                  std::unique_ptr<PoseBackEnd> first_back_end);
 
-  // The track of `id`, made (with a new back end) if it is new.
-  StatusOr<Track*> TrackFor(int id);
-  // Runs the person's back end on their estimate; adds its time to `back_end_us`.
-  Status Fit(const Frame& frame, Track& track, PersonResult& person, int64_t& back_end_us);
+  // The track of `id`, made (with a new back end) if it is new or names a new person.
+  StatusOr<Track*> TrackFor(int id, bool new_person);
+  // Runs the person's back end on their estimate; sets `back_end_us` to its time.
+  static Status Fit(const Frame& frame, Track& track, PersonResult& person, int64_t& back_end_us);
   // Loses every tracking track that is not among `people`.
   void LoseAbsent(const std::vector<PersonResult>& people);
 

@@ -11,6 +11,7 @@
 
 #include "vnect/core/stopwatch.h"
 #include "vnect/pipeline/bounded_queue.h"
+#include "vnect/pipeline/worker_pool.h"
 
 namespace vnect {
 namespace {
@@ -90,6 +91,9 @@ Status PipelineOptions::Validate() const {
   if (result_queue_capacity < 1 || result_queue_capacity > 64) {
     return InvalidArgumentError("result_queue_capacity must be in [1, 64]");
   }
+  if (person_workers < 1 || person_workers > 64) {
+    return InvalidArgumentError("person_workers must be in [1, 64]");
+  }
   return OkStatus();
 }
 
@@ -132,6 +136,7 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   dropped_frames_.store(0);
   const bool live = source.live();
   const auto run_start = std::chrono::steady_clock::now();
+  WorkerPool person_workers(options_.person_workers);
 
   std::thread decoder([&] {
     while (!stop_requested_.load()) {
@@ -167,8 +172,9 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
       processed.result.frame = std::move(item->frame);
       processed.result.times.decode_us = item->decode_us;
       const std::string where = "frame " + std::to_string(processed.result.frame.index);
-      Status status = CatchExceptions("processing " + where,
-                                      [&] { return processor_->Process(processed.result); });
+      Status status = CatchExceptions("processing " + where, [&] {
+        return processor_->Process(processed.result, person_workers);
+      });
       if (!status.ok()) {
         error.Set(status.WithContext(where));
         frames.Close();

@@ -22,6 +22,10 @@ struct PipelineOptions {
   int frame_queue_capacity = 2;
   // Results that may wait for the sink (output writing); the CNN thread blocks when it is full.
   int result_queue_capacity = 2;
+  // Threads that follow people side by side (each person's network pass and back end on one;
+  // the CNN thread is one of them), 1–64. One network split over threads instead stalls at every
+  // operator when another process is busy (XNNPACK with 2 threads measured 5–27x slower here).
+  int person_workers = 1;
 
   Status Validate() const;
 };
@@ -41,7 +45,8 @@ struct PipelineSummary {
 
 // Frame source → FrameProcessor (the regressor, each person's back end, the tracking states) →
 // sink, on three threads (decode; CNN + back ends; the caller's thread for the sink) so that
-// decoding and output writing overlap the CNN. Results reach the sink in frame order. It only
+// decoding and output writing overlap the CNN, and person_workers − 1 more that take people's work
+// off the CNN thread (worker_pool.h). Results reach the sink in frame order. It only
 // schedules: what happens to a frame is the processor's. This is the only place that knows about
 // threads, queues and clocks; the stages are thread-unaware.
 class Pipeline {

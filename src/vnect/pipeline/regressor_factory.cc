@@ -33,6 +33,20 @@ StatusOr<RegressorSpec> ParseRegressorSpec(const std::string& spec) {
 
 Status RegressorFactoryOptions::Validate() const {
   if (num_threads < 1 || num_threads > 64) return InvalidArgumentError("--threads must be in [1, 64]");
+  if (max_people < 1 || max_people > 64) return InvalidArgumentError("--max-people must be in [1, 64]");
+  if (person_workers < 1 || person_workers > 64) {
+    return InvalidArgumentError("person_workers must be in [1, 64]");
+  }
+  return OkStatus();
+}
+
+Status CheckMaxPeople(const RegressorSpec& spec, int max_people) {
+  if (spec.kind == RegressorSpec::Kind::kLocationMap && max_people != 1) {
+    return InvalidArgumentError("--max-people " + std::to_string(max_people) +
+                                ": the location-map network (vnect:" + spec.description_path +
+                                ") follows one person, as the paper's network does; use "
+                                "--max-people 1 or a BlazePose model (lite, full, heavy)");
+  }
   return OkStatus();
 }
 
@@ -46,6 +60,7 @@ StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& 
                                                              const RegressorFactoryOptions& options) {
   VNECT_RETURN_IF_ERROR(options.Validate());
   VNECT_ASSIGN_OR_RETURN(RegressorSpec parsed, ParseRegressorSpec(spec));
+  VNECT_RETURN_IF_ERROR(CheckMaxPeople(parsed, options.max_people));
   if (parsed.kind == RegressorSpec::Kind::kLocationMap) {
     return location_map::CreateLocationMapRegressor(parsed.description_path);
   }
@@ -53,6 +68,8 @@ StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& 
   blazepose_options.model = *blazepose::LandmarkModelFromName(parsed.blazepose_model);
   blazepose_options.model_dir = options.model_dir.empty() ? DefaultModelDir() : options.model_dir;
   blazepose_options.num_threads = options.num_threads;
+  blazepose_options.people.max_people = options.max_people;
+  blazepose_options.landmark_workers = options.person_workers;
   VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(blazepose_options));
   return std::unique_ptr<PoseRegressor>(std::move(regressor));
 }

@@ -25,12 +25,20 @@ struct RegressorFactoryOptions {
   std::string model_dir;
   // Inference threads per network, >= 1.
   int num_threads = 1;
+  // People followed at once (BlazePose only: the location-map network is single-person), >= 1.
+  int max_people = 1;
+  // Copies of the per-person network, one per worker that follows people side by side, >= 1.
+  int person_workers = 1;
 
   Status Validate() const;
 };
 
 // $VNECT_MODEL_DIR if set, else the models/ folder of the source tree this was built from.
 std::string DefaultModelDir();
+
+// Whether `spec` can follow `max_people` people: kInvalidArgument for a location-map network
+// asked for more than one.
+Status CheckMaxPeople(const RegressorSpec& spec, int max_people);
 
 // Creates the regressor `spec` names, loading its networks (a missing model is kNotFound saying
 // how to fetch it).

@@ -1,6 +1,8 @@
 #include "vnect/pipeline/run_job.h"
 
+#include <algorithm>
 #include <optional>
+#include <thread>
 #include <utility>
 
 #include "vnect/fitting/skeleton_tracker.h"
@@ -15,8 +17,10 @@ namespace vnect {
 Status RunJobOptions::Validate() const {
   if (input.empty()) return InvalidArgumentError("--input is required");
   VNECT_RETURN_IF_ERROR(source.Validate());
-  VNECT_RETURN_IF_ERROR(ParseRegressorSpec(model).status());
+  VNECT_ASSIGN_OR_RETURN(const RegressorSpec spec, ParseRegressorSpec(model));
   VNECT_RETURN_IF_ERROR(regressor.Validate());
+  if (max_people < 1 || max_people > 64) return InvalidArgumentError("--max-people must be in [1, 64]");
+  VNECT_RETURN_IF_ERROR(CheckMaxPeople(spec, max_people));
   if (!(vertical_fov_deg > 1.0 && vertical_fov_deg < 179.0)) {
     return InvalidArgumentError("--fov-deg must be in (1, 179) degrees");
   }
@@ -34,8 +38,23 @@ Status RunJobOptions::Validate() const {
   return pipeline.Validate();
 }
 
-StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& options) {
-  VNECT_RETURN_IF_ERROR(options.Validate());
+namespace {
+
+// How many people are followed side by side: one thread each, as many as there are cores.
+int PersonWorkers(int max_people) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::min(max_people, cores);
+}
+
+}  // namespace
+
+StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& requested) {
+  VNECT_RETURN_IF_ERROR(requested.Validate());
+  RunJobOptions options = requested;
+  options.outputs.max_people = options.max_people;
+  options.regressor.max_people = options.max_people;
+  options.regressor.person_workers = options.pipeline.person_workers =
+      PersonWorkers(options.max_people);
   std::unique_ptr<RunJob> job(new RunJob());
   job->options_ = options;
   // A floor that is not a plane fails here, before the video is opened.

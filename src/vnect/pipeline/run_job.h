@@ -24,6 +24,10 @@ struct RunJobOptions {
   // The pose network: lite | full | heavy | vnect:DESC.json (regressor_factory.h).
   std::string model = "full";
   RegressorFactoryOptions regressor;
+  // People followed at once (--max-people); above 1 the outputs take their several-people forms
+  // (docs/data_formats.md) and people are followed side by side on up to this many threads (no
+  // more than the CPU's cores).
+  int max_people = 1;
   // OpenCV calibration file; empty = a pinhole camera with `vertical_fov_deg`. Its optional
   // `floor` node is a given floor (geometry/camera_floor.h).
   std::string camera_path;

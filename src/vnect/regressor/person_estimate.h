@@ -27,6 +27,9 @@ struct PersonEstimate {
   // Who this is from frame to frame, as the regressor follows them: a person keeps their id while
   // tracked. The single-person regressors give their one person id 0.
   int track_id = 0;
+  // The id names someone it did not name before (its previous holder is gone for good): their
+  // back end starts afresh. A returning person, and every frame after the first, has false.
+  bool new_person = false;
   BoundingBox box;             // The region of the frame the network looked at.
   bool from_detector = false;  // The person was (re)found by a full-image search this frame.
   std::vector<NetworkLandmark> landmarks;  // The network's full landmark set, in its order.

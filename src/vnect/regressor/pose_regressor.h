@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vnect/core/parallel_runner.h"
 #include "vnect/core/status.h"
 #include "vnect/regressor/person_estimate.h"
 
@@ -22,6 +23,16 @@ class PoseRegressor {
   // `bgr_image`: 8-bit, 3 channels, BGR as OpenCV decodes; non-empty (kInvalidArgument if not).
   virtual StatusOr<std::vector<PersonEstimate>> Process(const cv::Mat& bgr_image,
                                                         int64_t timestamp_us) = 0;
+
+  // The same, with the people's independent work (a network pass each) spread over `runner`'s
+  // workers where the regressor can (one that keeps a copy of its network per worker); the
+  // default runs Process().
+  virtual StatusOr<std::vector<PersonEstimate>> ProcessWith(const cv::Mat& bgr_image,
+                                                            int64_t timestamp_us,
+                                                            ParallelRunner& runner) {
+    (void)runner;
+    return Process(bgr_image, timestamp_us);
+  }
 
   // Forget tracking state: the next Process() searches the whole image.
   virtual void Reset() = 0;

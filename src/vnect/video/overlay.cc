@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
@@ -44,32 +45,48 @@ cv::Point ToFixed(double u, double v) {
           static_cast<int>(std::lround((v - 0.5) * (1 << kShift)))};
 }
 
+// How a skeleton is coloured: by side (one person), or all in one person's colour (several).
+struct BoneColours {
+  std::optional<cv::Scalar> person;  // Unset: by side.
+  cv::Scalar Of(int joint, double brightness) const {
+    return person ? *person * brightness : SideColour(JointSide(joint), brightness);
+  }
+};
+
 // Draws bones between joints whose points are `valid`; `point` maps a joint to image pixels.
 template <typename PointFn, typename ValidFn>
-void DrawSkeleton(cv::Mat& image, PointFn point, ValidFn valid, int thickness, double brightness) {
+void DrawSkeleton(cv::Mat& image, PointFn point, ValidFn valid, int thickness, double brightness,
+                  const BoneColours& colours) {
   for (int j = 0; j < kNumJoints; ++j) {
     int parent = kJointParent[j];
     if (parent < 0 || !valid(j) || !valid(parent)) continue;
     cv::Point2d a = point(j), b = point(parent);
-    cv::line(image, ToFixed(a.x, a.y), ToFixed(b.x, b.y), SideColour(JointSide(j), brightness),
-             thickness, cv::LINE_AA, kShift);
+    cv::line(image, ToFixed(a.x, a.y), ToFixed(b.x, b.y), colours.Of(j, brightness), thickness,
+             cv::LINE_AA, kShift);
   }
   for (int j = 0; j < kNumJoints; ++j) {
     if (!valid(j)) continue;
     cv::Point2d a = point(j);
-    cv::circle(image, ToFixed(a.x, a.y), (thickness + 1) << kShift,
-               SideColour(JointSide(j), brightness), cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(image, ToFixed(a.x, a.y), (thickness + 1) << kShift, colours.Of(j, brightness),
+               cv::FILLED, cv::LINE_AA, kShift);
   }
 }
 
-void DrawInset(cv::Mat& image, const SkeletonPose& pose, const OverlayOptions& options) {
+// The 3D view's square in the top-right corner, darkened; empty when too small to draw in.
+cv::Rect InsetBox(cv::Mat& image, const OverlayOptions& options) {
   int side = static_cast<int>(std::lround(options.inset_fraction * image.rows));
   side = std::min({side, image.cols, image.rows});
-  if (side < 16) return;
+  if (side < 16) return {};
   cv::Rect box(image.cols - side, 0, side, side);
   cv::Mat roi = image(box);
   roi.convertTo(roi, -1, 0.25);  // Darken the corner so the view reads on any background.
   cv::rectangle(image, box, cv::Scalar(200, 200, 200), 1);
+  return box;
+}
+
+void DrawInset(cv::Mat& image, const cv::Rect& box, const SkeletonPose& pose,
+               const OverlayOptions& options, const BoneColours& colours) {
+  const int side = box.width;
 
   // Orthographic view of the root-relative skeleton, turned about the camera's vertical (y) axis.
   const double azimuth = options.inset_azimuth_deg * M_PI / 180.0;
@@ -86,8 +103,7 @@ void DrawInset(cv::Mat& image, const SkeletonPose& pose, const OverlayOptions& o
   if (floor_v > box.y && floor_v < box.y + side) {
     cv::line(image, {box.x + 4, floor_v}, {box.x + side - 4, floor_v}, cv::Scalar(120, 120, 120), 1);
   }
-  DrawSkeleton(image, point, [](int) { return true; },
-               std::max(1, side / 120), 1.0);
+  DrawSkeleton(image, point, [](int) { return true; }, std::max(1, side / 120), 1.0, colours);
 }
 
 // Points nearer the camera than this are not drawn: their projection runs off to infinity.
@@ -166,12 +182,13 @@ Status OverlayOptions::Validate() const {
   return OkStatus();
 }
 
-cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeCamera* camera,
-                    const OverlayOptions& options) {
-  cv::Mat image = bgr.clone();
-  const int thickness = std::max(1, image.rows / 270);
-  const bool tracked = pose.state != TrackingState::kUntracked;
+namespace {
 
+// One person's drawing on the frame: the floor grid, the fitted skeleton's projection, the
+// planted feet, the CNN's keypoints and the region. Returns whether they are tracked.
+bool DrawPerson(cv::Mat& image, const SkeletonPose& pose, const PinholeCamera* camera,
+                const OverlayOptions& options, const BoneColours& colours, int thickness) {
+  const bool tracked = pose.state != TrackingState::kUntracked;
   if (tracked && camera != nullptr && pose.world_from_camera.has_value()) {
     DrawFloorGrid(image, pose, *camera, options);
   }
@@ -183,7 +200,7 @@ cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeC
       return cv::Point2d(px.x(), px.y());
     };
     auto in_front = [&](int j) { return pose.joints_3d_global_mm[j].z() > 1.0; };
-    DrawSkeleton(image, project, in_front, thickness * 2 + 1, 0.55);
+    DrawSkeleton(image, project, in_front, thickness * 2 + 1, 0.55, colours);
   }
   if (tracked && camera != nullptr && pose.contacts.has_value()) {
     DrawPlantedFeet(image, pose, *camera, thickness);
@@ -192,25 +209,92 @@ cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeC
     const Keypoints2D& keypoints = *pose.keypoints_2d;
     auto point = [&](int j) { return cv::Point2d(keypoints[j].px.x(), keypoints[j].px.y()); };
     auto confident = [&](int j) { return keypoints[j].confidence >= options.min_confidence; };
-    DrawSkeleton(image, point, confident, thickness, 1.0);
+    DrawSkeleton(image, point, confident, thickness, 1.0, colours);
   }
   if (tracked && pose.box) {
     const BoundingBox& b = *pose.box;
     cv::rectangle(image, ToFixed(b.x_min, b.y_min), ToFixed(b.x_max, b.y_max),
-                  cv::Scalar(0, 220, 220), 1, cv::LINE_AA, kShift);
+                  colours.person.value_or(cv::Scalar(0, 220, 220)), 1, cv::LINE_AA, kShift);
   }
-  if (tracked && options.inset_fraction > 0) DrawInset(image, pose, options);
+  return tracked;
+}
 
+double FontScale(const cv::Mat& image) { return std::max(0.4, image.rows / 1000.0); }
+
+// Text with a dark outline, readable on any background.
+void PutOutlinedText(cv::Mat& image, const std::string& text, cv::Point origin,
+                     const cv::Scalar& colour, int thickness) {
+  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, FontScale(image), cv::Scalar(0, 0, 0),
+              thickness + 2, cv::LINE_AA);
+  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, FontScale(image), colour, thickness,
+              cv::LINE_AA);
+}
+
+// The status line in the top-left corner.
+void DrawStatusLine(cv::Mat& image, const std::string& label, bool tracked, int thickness) {
+  cv::Point origin(8, static_cast<int>(8 + 22 * FontScale(image)));
+  PutOutlinedText(image, label, origin,
+                  tracked ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255), thickness);
+}
+
+int Thickness(const cv::Mat& image) { return std::max(1, image.rows / 270); }
+
+}  // namespace
+
+cv::Scalar PersonColour(int id) {
+  // Well apart in hue and bright on video (BGR); more ids than colours repeat them.
+  static const cv::Scalar kColours[] = {
+      {255, 160, 40}, {40, 200, 255}, {230, 80, 230}, {80, 230, 80},
+      {60, 60, 255},  {255, 255, 90}, {150, 110, 255}, {40, 140, 255},
+  };
+  constexpr int kCount = sizeof(kColours) / sizeof(kColours[0]);
+  return kColours[((id % kCount) + kCount) % kCount];
+}
+
+cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeCamera* camera,
+                    const OverlayOptions& options) {
+  cv::Mat image = bgr.clone();
+  const int thickness = Thickness(image);
+  const bool tracked = DrawPerson(image, pose, camera, options, BoneColours{}, thickness);
+  if (tracked && options.inset_fraction > 0) {
+    const cv::Rect box = InsetBox(image, options);
+    if (!box.empty()) DrawInset(image, box, pose, options, BoneColours{});
+  }
   const char* state = pose.state == TrackingState::kUntracked ? "untracked"
                       : pose.state == TrackingState::kDetected ? "detected"
                                                                : "tracked";
-  std::string label = "frame " + std::to_string(pose.frame) + "  " + state;
-  const double font_scale = std::max(0.4, image.rows / 1000.0);
-  cv::Point origin(8, static_cast<int>(8 + 22 * font_scale));
-  cv::putText(image, label, origin, cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0),
-              thickness + 2, cv::LINE_AA);
-  cv::putText(image, label, origin, cv::FONT_HERSHEY_SIMPLEX, font_scale,
-              tracked ? cv::Scalar(255, 255, 255) : cv::Scalar(80, 80, 255), thickness, cv::LINE_AA);
+  DrawStatusLine(image, "frame " + std::to_string(pose.frame) + "  " + state, tracked, thickness);
+  return image;
+}
+
+cv::Mat DrawPeopleOverlay(const cv::Mat& bgr, int64_t frame,
+                          const std::vector<OverlayPerson>& people, const PinholeCamera* camera,
+                          const OverlayOptions& options) {
+  cv::Mat image = bgr.clone();
+  const int thickness = Thickness(image);
+  std::vector<const OverlayPerson*> tracked;
+  for (const OverlayPerson& person : people) {
+    const BoneColours colours{PersonColour(person.id)};
+    if (!DrawPerson(image, *person.pose, camera, options, colours, thickness)) continue;
+    tracked.push_back(&person);
+    if (person.pose->box) {
+      const BoundingBox& b = *person.pose->box;
+      const cv::Point origin(static_cast<int>(std::max(0.0, b.x_min) + 4),
+                             static_cast<int>(std::max(0.0, b.y_min) + 26 * FontScale(image)));
+      PutOutlinedText(image, "id " + std::to_string(person.id), origin, *colours.person,
+                      thickness);
+    }
+  }
+  if (!tracked.empty() && options.inset_fraction > 0) {
+    const cv::Rect box = InsetBox(image, options);
+    for (const OverlayPerson* person : tracked) {
+      if (!box.empty()) DrawInset(image, box, *person->pose, options, {PersonColour(person->id)});
+    }
+  }
+  DrawStatusLine(image,
+                 "frame " + std::to_string(frame) + "  " + std::to_string(tracked.size()) +
+                     (tracked.size() == 1 ? " person" : " people"),
+                 !tracked.empty(), thickness);
   return image;
 }
 

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "vnect/core/pose.h"
@@ -40,5 +43,19 @@ inline const cv::Scalar kPlantedFootColour(0, 230, 255);  // BGR: yellow.
 
 cv::Mat DrawOverlay(const cv::Mat& bgr, const SkeletonPose& pose, const PinholeCamera* camera,
                     const OverlayOptions& options);
+
+// Several people's overlay: each as DrawOverlay draws one, but all in their own colour
+// (PersonColour) with "id k" at their region's corner, everyone in the one 3D view, and a status
+// line with the frame index and how many are tracked.
+struct OverlayPerson {
+  int id = 0;
+  const SkeletonPose* pose = nullptr;
+};
+cv::Mat DrawPeopleOverlay(const cv::Mat& bgr, int64_t frame,
+                          const std::vector<OverlayPerson>& people, const PinholeCamera* camera,
+                          const OverlayOptions& options);
+
+// The colour a person's id is drawn in (BGR), distinct for ids 0–7.
+cv::Scalar PersonColour(int id);
 
 }  // namespace vnect

@@ -1,7 +1,9 @@
 # BlazePose GHUM 3D: MediaPipe's pose pipeline (detector, region, landmark network) on vnect_infer.
 vnect_module(blazepose
   SOURCES rect.cc ssd_anchors.cc pose_detection.cc image_to_tensor.cc region_of_interest.cc
-          landmark_decoding.cc aux_landmark_smoother.cc joint_mapping.cc blazepose_regressor.cc
+          landmark_decoding.cc aux_landmark_smoother.cc joint_mapping.cc person_tracks.cc
+          search_regions.cc
+          blazepose_regressor.cc
           blazepose_drawing.cc
   PUBLIC_DEPS vnect_regressor vnect_infer opencv_core opencv_imgproc)
 
@@ -9,7 +11,8 @@ vnect_module(blazepose
 vnect_test(blazepose_test
   SOURCES ssd_anchors_test.cc pose_detection_test.cc image_to_tensor_test.cc
           region_of_interest_test.cc landmark_decoding_test.cc aux_landmark_smoother_test.cc
-          joint_mapping_test.cc mediapipe_reference.cc
+          joint_mapping_test.cc person_tracks_test.cc search_regions_test.cc
+          mediapipe_reference.cc
   DEPS vnect_blazepose nlohmann_json::nlohmann_json opencv_imgcodecs)
 
 # The whole regressor against MediaPipe's own outputs on the shared photos and video.

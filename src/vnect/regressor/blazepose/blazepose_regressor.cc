@@ -8,6 +8,7 @@
 #include "vnect/regressor/blazepose/image_to_tensor.h"
 #include "vnect/regressor/blazepose/joint_mapping.h"
 #include "vnect/regressor/blazepose/region_of_interest.h"
+#include "vnect/regressor/blazepose/search_regions.h"
 
 namespace vnect::blazepose {
 namespace {
@@ -106,6 +107,26 @@ std::vector<NetworkLandmark> NetworkLandmarks(const std::vector<Landmark>& image
   return landmarks;
 }
 
+// The body circle a landmark pass and a detection share (person_tracks.h), in pixels.
+PersonSighting SightingOf(const BlazePoseResult& result) {
+  PersonSighting s;
+  const Point2f& center = result.auxiliary_px[0];
+  const Point2f& scale = result.auxiliary_px[1];
+  s.center = Eigen::Vector2d(center.x, center.y);
+  s.size = 2.0 * std::hypot(scale.x - center.x, scale.y - center.y);
+  for (const Landmark& l : result.landmarks) s.landmarks.emplace_back(l.x, l.y);
+  return s;
+}
+
+PersonSighting SightingOf(const PoseDetection& detection, int width, int height) {
+  PersonSighting s;
+  const Point2f& center = detection.keypoints[0];
+  const Point2f& scale = detection.keypoints[1];
+  s.center = Eigen::Vector2d(center.x * width, center.y * height);
+  s.size = 2.0 * std::hypot((scale.x - center.x) * width, (scale.y - center.y) * height);
+  return s;
+}
+
 }  // namespace
 
 const char* LandmarkModelName(LandmarkModel model) {
@@ -132,11 +153,15 @@ Status BlazePoseOptions::Validate() const {
     return InvalidArgumentError("min_detection_score must be in (0, 1)");
   }
   if (!in_unit(min_pose_presence)) return InvalidArgumentError("min_pose_presence must be in (0, 1)");
+  if (!in_unit(min_newcomer_score)) {
+    return InvalidArgumentError("min_newcomer_score must be in (0, 1)");
+  }
   if (!(nms_iou_threshold > 0.0f && nms_iou_threshold <= 1.0f)) {
     return InvalidArgumentError("nms_iou_threshold must be in (0, 1]");
   }
   if (!(roi_scale > 0.0f)) return InvalidArgumentError("roi_scale must be > 0");
-  return OkStatus();
+  if (landmark_workers < 1) return InvalidArgumentError("landmark_workers must be >= 1");
+  return people.Validate();
 }
 
 StatusOr<std::unique_ptr<BlazePoseRegressor>> BlazePoseRegressor::Create(
@@ -146,46 +171,62 @@ StatusOr<std::unique_ptr<BlazePoseRegressor>> BlazePoseRegressor::Create(
   VNECT_ASSIGN_OR_RETURN(
       auto detector,
       LoadModel((dir / "pose_detection.tflite").string(), kDetectorOutputs, options));
-  VNECT_ASSIGN_OR_RETURN(
-      auto landmarker,
-      LoadModel((dir / (std::string("pose_landmark_") + LandmarkModelName(options.model) +
-                        ".tflite")).string(),
-                kLandmarkOutputs, options));
+  const std::string landmark_path =
+      (dir / (std::string("pose_landmark_") + LandmarkModelName(options.model) + ".tflite"))
+          .string();
+  std::vector<std::unique_ptr<infer::Interpreter>> landmarkers;
+  for (int i = 0; i < options.landmark_workers; ++i) {
+    VNECT_ASSIGN_OR_RETURN(landmarkers.emplace_back(),
+                           LoadModel(landmark_path, kLandmarkOutputs, options));
+  }
   std::unique_ptr<BlazePoseRegressor> regressor(
-      new BlazePoseRegressor(options, std::move(detector), std::move(landmarker)));
+      new BlazePoseRegressor(options, std::move(detector), std::move(landmarkers)));
   VNECT_RETURN_IF_ERROR(regressor->ResolveOutputs());
   return regressor;
 }
 
 BlazePoseRegressor::BlazePoseRegressor(const BlazePoseOptions& options,
                                        std::unique_ptr<infer::Interpreter> detector,
-                                       std::unique_ptr<infer::Interpreter> landmarker)
+                                       std::vector<std::unique_ptr<infer::Interpreter>> landmarkers)
     : options_(options),
       detector_(std::move(detector)),
-      landmarker_(std::move(landmarker)),
-      anchors_(GenerateSsdAnchors(SsdAnchorOptions{})) {}
+      landmarkers_(std::move(landmarkers)),
+      anchors_(GenerateSsdAnchors(SsdAnchorOptions{})),
+      tracks_(options.people) {}
 
 Status BlazePoseRegressor::ResolveOutputs() {
   VNECT_RETURN_IF_ERROR(CheckInput(*detector_, kDetectorInputSize, "pose_detection.tflite"));
-  VNECT_RETURN_IF_ERROR(CheckInput(*landmarker_, kLandmarkInputSize, "the landmark model"));
+  const infer::Interpreter& landmarker = *landmarkers_.front();  // Every copy is one model.
+  VNECT_RETURN_IF_ERROR(CheckInput(landmarker, kLandmarkInputSize, "the landmark model"));
   const size_t n = anchors_.size();
   VNECT_ASSIGN_OR_RETURN(det_boxes_, OutputWithSize(*detector_, kDetectorBoxes, n * 12, "detector"));
   VNECT_ASSIGN_OR_RETURN(det_scores_, OutputWithSize(*detector_, kDetectorScores, n, "detector"));
-  VNECT_ASSIGN_OR_RETURN(lm_landmarks_, OutputWithSize(*landmarker_, kLandmarks,
+  VNECT_ASSIGN_OR_RETURN(lm_landmarks_, OutputWithSize(landmarker, kLandmarks,
                                                        kNumModelLandmarks * 5, "landmark model"));
-  VNECT_ASSIGN_OR_RETURN(lm_flag_, OutputWithSize(*landmarker_, kPoseFlag, 1, "landmark model"));
-  VNECT_ASSIGN_OR_RETURN(lm_heatmap_, OutputWithSize(*landmarker_, kHeatmap,
+  VNECT_ASSIGN_OR_RETURN(lm_flag_, OutputWithSize(landmarker, kPoseFlag, 1, "landmark model"));
+  VNECT_ASSIGN_OR_RETURN(lm_heatmap_, OutputWithSize(landmarker, kHeatmap,
                                                      kHeatmapSize * kHeatmapSize * kNumModelLandmarks, "landmark model"));
-  VNECT_ASSIGN_OR_RETURN(lm_world_, OutputWithSize(*landmarker_, kWorldLandmarks,
+  VNECT_ASSIGN_OR_RETURN(lm_world_, OutputWithSize(landmarker, kWorldLandmarks,
                                                    kNumModelLandmarks * 3, "landmark model"));
   return OkStatus();
 }
 
-StatusOr<std::optional<PoseDetection>> BlazePoseRegressor::Detect(const cv::Mat& bgr_image) {
-  VNECT_RETURN_IF_ERROR(CheckImage(bgr_image));
-  // The whole image, letterboxed to a square with a zero border that maps to −1.
-  RotatedRect roi{0.5f * bgr_image.cols, 0.5f * bgr_image.rows,
-                  static_cast<float>(bgr_image.cols), static_cast<float>(bgr_image.rows), 0.0f};
+StatusOr<std::vector<PoseDetection>> BlazePoseRegressor::Detect(const cv::Mat& bgr_image) {
+  const int width = bgr_image.cols, height = bgr_image.rows;
+  const std::vector<RotatedRect> regions = SearchRegions(width, height);
+  // One person: MediaPipe's search of the whole image alone.
+  if (options_.people.max_people == 1) return DetectIn(bgr_image, regions.front());
+  std::vector<PoseDetection> all;
+  for (const RotatedRect& region : regions) {
+    VNECT_ASSIGN_OR_RETURN(const std::vector<PoseDetection> found, DetectIn(bgr_image, region));
+    for (const PoseDetection& d : found) all.push_back(DetectionInImage(d, region, width, height));
+  }
+  return WeightedNonMaxSuppression(std::move(all), options_.nms_iou_threshold);
+}
+
+StatusOr<std::vector<PoseDetection>> BlazePoseRegressor::DetectIn(const cv::Mat& bgr_image,
+                                                                  RotatedRect roi) {
+  // The region, letterboxed to a square with a zero border that maps to −1.
   const LetterboxPadding padding = PadRoiToAspect(kDetectorInputSize, kDetectorInputSize, &roi);
   TensorTransformOptions transform;
   transform.output_width = transform.output_height = kDetectorInputSize;
@@ -203,39 +244,41 @@ StatusOr<std::optional<PoseDetection>> BlazePoseRegressor::Detect(const cv::Mat&
       std::span<const float>(detector_->output_data(det_boxes_), n * 12),
       std::span<const float>(detector_->output_data(det_scores_), n), anchors_, decoding);
   detections = WeightedNonMaxSuppression(std::move(detections), options_.nms_iou_threshold);
-  if (detections.empty()) return std::optional<PoseDetection>();
-  return std::optional<PoseDetection>(RemoveDetectionLetterbox(detections.front(), padding));
+  for (PoseDetection& detection : detections) {
+    detection = RemoveDetectionLetterbox(detection, padding);
+  }
+  return detections;
 }
 
-StatusOr<BlazePoseResult> BlazePoseRegressor::LandmarksInRoi(const cv::Mat& bgr_image,
+StatusOr<BlazePoseResult> BlazePoseRegressor::LandmarksInRoi(infer::Interpreter& landmarker,
+                                                             const cv::Mat& bgr_image,
                                                              const NormalizedRect& roi) {
-  VNECT_RETURN_IF_ERROR(CheckImage(bgr_image));
   const int width = bgr_image.cols, height = bgr_image.rows;
   RotatedRect roi_px = ToPixels(roi, width, height);
   const LetterboxPadding padding = PadRoiToAspect(kLandmarkInputSize, kLandmarkInputSize, &roi_px);
   TensorTransformOptions transform;
   transform.output_width = transform.output_height = kLandmarkInputSize;
   transform.border = BorderMode::kReplicate;
-  ImageToTensor(bgr_image, roi_px, transform, landmarker_->input_data(0));
-  VNECT_RETURN_IF_ERROR(landmarker_->Invoke());
+  ImageToTensor(bgr_image, roi_px, transform, landmarker.input_data(0));
+  VNECT_RETURN_IF_ERROR(landmarker.Invoke());
 
   BlazePoseResult result;
   result.roi = roi;
-  result.pose_presence = landmarker_->output_data(lm_flag_)[0];
+  result.pose_presence = landmarker.output_data(lm_flag_)[0];
   if (result.pose_presence < options_.min_pose_presence) return result;
   result.detected = true;
 
   std::vector<Landmark> landmarks = DecodeLandmarks(
-      std::span<const float>(landmarker_->output_data(lm_landmarks_), kNumModelLandmarks * 5),
+      std::span<const float>(landmarker.output_data(lm_landmarks_), kNumModelLandmarks * 5),
       kLandmarkInputSize);
   const std::vector<Landmark> raw_landmarks = landmarks;  // Visibility source for world points.
   RefineLandmarksFromHeatmap(
-      std::span<const float>(landmarker_->output_data(lm_heatmap_), kHeatmapSize * kHeatmapSize * kNumModelLandmarks),
+      std::span<const float>(landmarker.output_data(lm_heatmap_), kHeatmapSize * kHeatmapSize * kNumModelLandmarks),
       kHeatmapSize, kHeatmapSize, kHeatmapKernelSize, kHeatmapMinConfidence, &landmarks);
   RemoveLandmarkLetterbox(padding, &landmarks);
   ProjectLandmarksToImage(roi, &landmarks);
   std::vector<Landmark> world = DecodeWorldLandmarks(
-      std::span<const float>(landmarker_->output_data(lm_world_), kNumModelLandmarks * 3), roi,
+      std::span<const float>(landmarker.output_data(lm_world_), kNumModelLandmarks * 3), roi,
       raw_landmarks);
 
   result.auxiliary_px = {
@@ -253,63 +296,155 @@ StatusOr<BlazePoseResult> BlazePoseRegressor::LandmarksInRoi(const cv::Mat& bgr_
   return result;
 }
 
+StatusOr<std::vector<BlazePoseResult>> BlazePoseRegressor::LandmarksInRois(
+    const cv::Mat& bgr_image, const std::vector<NormalizedRect>& rois, ParallelRunner& runner) {
+  if (runner.workers() > static_cast<int>(landmarkers_.size())) {
+    return InternalError("the BlazePose regressor has " + std::to_string(landmarkers_.size()) +
+                         " landmark networks for " + std::to_string(runner.workers()) +
+                         " workers");
+  }
+  std::vector<StatusOr<BlazePoseResult>> passes(rois.size(), InternalError("not run"));
+  runner.Run(static_cast<int>(rois.size()), [&](int i, int worker) {
+    passes[i] = LandmarksInRoi(*landmarkers_[worker], bgr_image, rois[i]);
+  });
+  std::vector<BlazePoseResult> results;
+  for (StatusOr<BlazePoseResult>& pass : passes) {
+    VNECT_RETURN_IF_ERROR(pass.status());
+    results.push_back(std::move(pass).value());
+  }
+  return results;
+}
+
+StatusOr<std::vector<BlazePosePerson>> BlazePoseRegressor::ProcessPeople(const cv::Mat& bgr_image,
+                                                                         int64_t timestamp_us,
+                                                                         ParallelRunner& runner) {
+  VNECT_RETURN_IF_ERROR(CheckImage(bgr_image));
+  if (!options_.tracking) Reset();  // Photos: everyone from the detector, every time.
+  // Everyone followed into this frame: a landmark pass each in the region their landmarks placed.
+  const std::vector<int> ids = tracks_.live_ids();
+  std::vector<NormalizedRect> rois;
+  for (int id : ids) rois.push_back(followed_.at(id).roi);
+  VNECT_ASSIGN_OR_RETURN(std::vector<BlazePoseResult> passes,
+                         LandmarksInRois(bgr_image, rois, runner));
+  std::map<int, PersonSighting> seen;
+  std::vector<BlazePosePerson> people;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    // Not found: like MediaPipe, nobody is reported in their region now, and they are searched
+    // for from the next frame on.
+    if (!passes[i].detected) continue;
+    seen[ids[i]] = SightingOf(passes[i]);
+    people.push_back(BlazePosePerson{.id = ids[i], .result = std::move(passes[i])});
+  }
+  for (int id : tracks_.Follow(timestamp_us, seen)) {
+    followed_.erase(id);
+    std::erase_if(people, [id](const BlazePosePerson& p) { return p.id == id; });
+  }
+  detector_ran_ = tracks_.DetectorDue();
+  if (detector_ran_) VNECT_RETURN_IF_ERROR(FindNewcomers(bgr_image, timestamp_us, runner, people));
+  PlaceNextRegions(bgr_image.cols, bgr_image.rows, timestamp_us, people);
+  std::sort(people.begin(), people.end(),
+            [](const BlazePosePerson& a, const BlazePosePerson& b) { return a.id < b.id; });
+  return people;
+}
+
+Status BlazePoseRegressor::FindNewcomers(const cv::Mat& bgr_image, int64_t timestamp_us,
+                                         ParallelRunner& runner,
+                                         std::vector<BlazePosePerson>& people) {
+  const int width = bgr_image.cols, height = bgr_image.rows;
+  VNECT_ASSIGN_OR_RETURN(const std::vector<PoseDetection> detections, Detect(bgr_image));
+  tracks_.DetectorRan();
+  const bool several = options_.people.max_people > 1;
+  // The best detections of people not yet followed, as many as there is room for.
+  std::vector<PoseDetection> candidates;
+  std::vector<NormalizedRect> rois;
+  for (const PoseDetection& detection : detections) {
+    if (people.size() + candidates.size() >= static_cast<size_t>(options_.people.max_people)) break;
+    if (several && detection.score < options_.min_newcomer_score) continue;
+    if (tracks_.Tracks(SightingOf(detection, width, height))) continue;
+    candidates.push_back(detection);
+    rois.push_back(RoiFromAlignmentPoints(detection.keypoints[0], detection.keypoints[1], width,
+                                          height, options_.roi_scale));
+  }
+  VNECT_ASSIGN_OR_RETURN(std::vector<BlazePoseResult> passes,
+                         LandmarksInRois(bgr_image, rois, runner));
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    BlazePoseResult& result = passes[i];
+    if (!result.detected) continue;
+    const PersonSighting sighting = SightingOf(result);
+    if (tracks_.Tracks(sighting)) continue;  // Two detections of one person.
+    const std::optional<PersonTracks::Admission> admitted = tracks_.Add(timestamp_us, sighting);
+    if (!admitted) break;
+    result.from_detector = true;
+    result.detection = candidates[i];
+    followed_[admitted->id] = FollowedPerson{};
+    people.push_back(BlazePosePerson{
+        .id = admitted->id, .new_person = admitted->new_person, .result = std::move(result)});
+  }
+  return OkStatus();
+}
+
+void BlazePoseRegressor::PlaceNextRegions(int width, int height, int64_t timestamp_us,
+                                          std::vector<BlazePosePerson>& people) {
+  for (BlazePosePerson& person : people) {
+    BlazePoseResult& result = person.result;
+    FollowedPerson& followed = followed_.at(person.id);
+    std::array<Point2f, 2> aux = result.auxiliary_px;
+    if (options_.smooth_region) aux = followed.smoother.Apply(aux, timestamp_us);
+    result.next_roi = RoiFromAlignmentPoints({aux[0].x / width, aux[0].y / height},
+                                             {aux[1].x / width, aux[1].y / height}, width, height,
+                                             options_.roi_scale);
+    const NormalizedRect& next = *result.next_roi;
+    if (std::isfinite(next.x_center) && std::isfinite(next.y_center) &&
+        std::isfinite(next.rotation) && next.width > 0.0f && next.height > 0.0f &&
+        std::isfinite(next.width)) {
+      followed.roi = next;
+    } else {
+      tracks_.Lose(person.id);  // A degenerate region: search the whole image next.
+      followed_.erase(person.id);
+    }
+  }
+}
+
 StatusOr<BlazePoseResult> BlazePoseRegressor::ProcessFrame(const cv::Mat& bgr_image,
                                                            int64_t timestamp_us) {
-  VNECT_RETURN_IF_ERROR(CheckImage(bgr_image));
-  const int width = bgr_image.cols, height = bgr_image.rows;
-  std::optional<NormalizedRect> roi = options_.tracking ? tracked_roi_ : std::nullopt;
-  std::optional<PoseDetection> detection;
-  if (!roi) {
-    VNECT_ASSIGN_OR_RETURN(detection, Detect(bgr_image));
-    if (!detection) {
-      Reset();
-      BlazePoseResult none;
-      none.from_detector = true;
-      return none;
-    }
-    roi = RoiFromAlignmentPoints(detection->keypoints[0], detection->keypoints[1], width, height,
-                                 options_.roi_scale);
-  }
-  VNECT_ASSIGN_OR_RETURN(BlazePoseResult result, LandmarksInRoi(bgr_image, *roi));
-  result.from_detector = detection.has_value();
-  result.detection = detection;
-  if (!result.detected) {
-    // Lost: like MediaPipe, report nobody now and search the whole image on the next frame.
-    Reset();
-    return result;
-  }
-  std::array<Point2f, 2> aux = result.auxiliary_px;
-  if (options_.smooth_region) aux = smoother_.Apply(aux, timestamp_us);
-  result.next_roi = RoiFromAlignmentPoints({aux[0].x / width, aux[0].y / height},
-                                           {aux[1].x / width, aux[1].y / height}, width, height,
-                                           options_.roi_scale);
-  const NormalizedRect& next = *result.next_roi;
-  if (std::isfinite(next.x_center) && std::isfinite(next.y_center) && std::isfinite(next.rotation) &&
-      next.width > 0.0f && next.height > 0.0f && std::isfinite(next.width)) {
-    tracked_roi_ = next;
-  } else {
-    Reset();  // A degenerate region: search the whole image on the next frame.
-  }
-  return result;
+  SequentialRunner sequential;
+  VNECT_ASSIGN_OR_RETURN(std::vector<BlazePosePerson> people,
+                         ProcessPeople(bgr_image, timestamp_us, sequential));
+  if (!people.empty()) return std::move(people.front().result);
+  BlazePoseResult none;
+  none.from_detector = detector_ran_;
+  return none;
 }
 
 StatusOr<std::vector<PersonEstimate>> BlazePoseRegressor::Process(const cv::Mat& bgr_image,
                                                                   int64_t timestamp_us) {
-  VNECT_ASSIGN_OR_RETURN(BlazePoseResult result, ProcessFrame(bgr_image, timestamp_us));
+  SequentialRunner sequential;
+  return ProcessWith(bgr_image, timestamp_us, sequential);
+}
+
+StatusOr<std::vector<PersonEstimate>> BlazePoseRegressor::ProcessWith(const cv::Mat& bgr_image,
+                                                                      int64_t timestamp_us,
+                                                                      ParallelRunner& runner) {
+  VNECT_ASSIGN_OR_RETURN(std::vector<BlazePosePerson> found,
+                         ProcessPeople(bgr_image, timestamp_us, runner));
   std::vector<PersonEstimate> people;
-  if (!result.detected) return people;
-  PersonEstimate& person = people.emplace_back();
-  person.from_detector = result.from_detector;
-  person.box = RoiBounds(result.roi, bgr_image.cols, bgr_image.rows);
-  person.landmarks = NetworkLandmarks(result.landmarks, result.world_landmarks);
-  LandmarksToJoints(result.landmarks, result.world_landmarks, &person.keypoints_2d,
-                    &person.joints_3d_mm);
+  for (const BlazePosePerson& person : found) {
+    const BlazePoseResult& result = person.result;
+    PersonEstimate& estimate = people.emplace_back();
+    estimate.track_id = person.id;
+    estimate.new_person = person.new_person;
+    estimate.from_detector = result.from_detector;
+    estimate.box = RoiBounds(result.roi, bgr_image.cols, bgr_image.rows);
+    estimate.landmarks = NetworkLandmarks(result.landmarks, result.world_landmarks);
+    LandmarksToJoints(result.landmarks, result.world_landmarks, &estimate.keypoints_2d,
+                      &estimate.joints_3d_mm);
+  }
   return people;
 }
 
 void BlazePoseRegressor::Reset() {
-  tracked_roi_.reset();
-  smoother_.Reset();
+  tracks_.Reset();
+  followed_.clear();
 }
 
 std::string BlazePoseRegressor::name() const {
