@@ -32,6 +32,11 @@ vnect_script_test(display_xvfb display_xvfb_test.sh 180 $<TARGET_FILE:vnect> ${V
 # liblo's `oscdump` receives what `vnect run --vmc` sends, frame for frame.
 vnect_script_test(vmc_oscdump vmc_oscdump_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
 # The live path: an HTTP MJPEG stream served by FFmpeg at the video's frame rate.
+# Two people side by side (the shared video and its mirror): both tracked, one id each, keypoints
+# as a single-person run on each half gives (issue 10).
+vnect_script_test(multi_person_halves multi_person_halves_test.sh 900 $<TARGET_FILE:vnect>
+                  ${VNECT_DATA_DIR})
+
 vnect_script_test(live_stream live_stream_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
 
 # Faults mid-run (docs/run.md, "When things go wrong"). Their scratch files go to the build folder.
