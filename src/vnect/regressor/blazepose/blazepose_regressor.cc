@@ -153,8 +153,8 @@ Status BlazePoseOptions::Validate() const {
     return InvalidArgumentError("min_detection_score must be in (0, 1)");
   }
   if (!in_unit(min_pose_presence)) return InvalidArgumentError("min_pose_presence must be in (0, 1)");
-  if (!in_unit(min_newcomer_score)) {
-    return InvalidArgumentError("min_newcomer_score must be in (0, 1)");
+  if (!in_unit(min_newcomer_score) || !in_unit(min_newcomer_presence)) {
+    return InvalidArgumentError("min_newcomer_score and min_newcomer_presence must be in (0, 1)");
   }
   if (!(nms_iou_threshold > 0.0f && nms_iou_threshold <= 1.0f)) {
     return InvalidArgumentError("nms_iou_threshold must be in (0, 1]");
@@ -359,7 +359,6 @@ Status BlazePoseRegressor::FindNewcomers(const cv::Mat& bgr_image, int64_t times
   std::vector<NormalizedRect> rois;
   for (const PoseDetection& detection : detections) {
     if (people.size() + candidates.size() >= static_cast<size_t>(options_.people.max_people)) break;
-    if (several && detection.score < options_.min_newcomer_score) continue;
     if (tracks_.Tracks(SightingOf(detection, width, height))) continue;
     candidates.push_back(detection);
     rois.push_back(RoiFromAlignmentPoints(detection.keypoints[0], detection.keypoints[1], width,
@@ -370,6 +369,10 @@ Status BlazePoseRegressor::FindNewcomers(const cv::Mat& bgr_image, int64_t times
   for (size_t i = 0; i < candidates.size(); ++i) {
     BlazePoseResult& result = passes[i];
     if (!result.detected) continue;
+    if (several && candidates[i].score < options_.min_newcomer_score &&
+        result.pose_presence < options_.min_newcomer_presence) {
+      continue;
+    }
     const PersonSighting sighting = SightingOf(result);
     if (tracks_.Tracks(sighting)) continue;  // Two detections of one person.
     const std::optional<PersonTracks::Admission> admitted = tracks_.Add(timestamp_us, sighting);

@@ -37,10 +37,13 @@ struct BlazePoseOptions {
   float min_pose_presence = 0.5f;    // Pose-flag threshold below which the person is lost and the
                                      // next frame runs the detector (min_tracking_confidence).
   float nms_iou_threshold = 0.3f;    // Weighted NMS merges boxes overlapping more than this.
-  // Several people: a detection must score this to become a new person, so that clutter the
-  // search squares show the detector (a truck's engine bay: 0.62, with a pose flag of 0.85;
-  // the people of the shared photos score 0.87–0.98) does not become a track, in (0, 1).
+  // Several people: a newcomer must be clearly a person, a detector score of at least
+  // min_newcomer_score or a pose flag of at least min_newcomer_presence, so that clutter (a
+  // truck's engine bay: detector 0.62, pose flag 0.85) does not become a track that stays. The
+  // people of the shared photos have 0.87–0.98 and 0.96–1.0, or a weak detection (0.54, 0.68)
+  // with a sure pose flag (1.0, 0.996). Both in (0, 1).
   float min_newcomer_score = 0.7f;
+  float min_newcomer_presence = 0.95f;
   float roi_scale = 1.25f;           // Region side = 2·|kp1 − kp0|·this (both region sources).
   bool smooth_region = true;         // Smooth the auxiliary landmarks as MediaPipe always does.
   bool use_reference_ops = false;    // Run the engine's plain reference ops (slow; for tests).
