@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vnect/pipeline/worker_pool.h"
+
 namespace vnect {
 namespace {
 
@@ -95,14 +97,14 @@ class FrameProcessorTest : public ::testing::Test {
     ASSERT_TRUE(processor.ok()) << processor.status().ToString();
     processor_ = std::move(processor).value();
   }
-  // Processes the next frame (640×480, 40 ms apart).
-  FrameResult Next() {
+  // Processes the next frame (640×480, 40 ms apart), the people's work on `runner`.
+  FrameResult Next(ParallelRunner* runner = nullptr) {
     FrameResult result;
     result.frame.index = frame_;
     result.frame.timestamp_us = frame_ * 40000;
     result.frame.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0));
     ++frame_;
-    Status status = processor_->Process(result);
+    Status status = runner ? processor_->Process(result, *runner) : processor_->Process(result);
     EXPECT_TRUE(status.ok()) << status.ToString();
     return result;
   }
@@ -135,6 +137,37 @@ TEST_F(FrameProcessorTest, UntrackedDetectedTrackedLostAndFoundAgain) {
   EXPECT_EQ(log_.made[0].resets, 1);
   EXPECT_EQ(processor_->losses(), 1);
   EXPECT_EQ(regressor_resets_, 0) << "the regressor keeps its own state through a loss";
+}
+
+// An id the regressor hands to someone new (its previous holder gone for good) starts afresh:
+// a new back end, so nothing of the previous person's fit or skeleton carries over.
+TEST_F(FrameProcessorTest, AnIdGivenToANewPersonGetsANewBackEnd) {
+  PersonEstimate newcomer = Person(0, true);
+  newcomer.new_person = true;
+  Start({{Person(0, true)}, {Person(0)}, {}, {newcomer}, {Person(0)}});
+  for (int i = 0; i < 5; ++i) Next();
+  ASSERT_EQ(log_.made.size(), 2u);
+  EXPECT_EQ(log_.made[0].frames, (std::vector<int64_t>{0, 1}));
+  EXPECT_EQ(log_.made[1].frames, (std::vector<int64_t>{3, 4}));
+}
+
+// People's back ends side by side on two workers give what one thread gives.
+TEST_F(FrameProcessorTest, PeopleFittedSideBySideAreFittedAsOneByOne) {
+  Start({{Person(0, true), Person(1, true), Person(2, true)},
+         {Person(0), Person(1), Person(2)}});
+  WorkerPool pool(2);
+  const FrameResult first = Next(&pool);
+  const FrameResult second = Next(&pool);
+  ASSERT_EQ(second.people.size(), 3u);
+  ASSERT_EQ(log_.made.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(second.people[i].track_id, i);
+    EXPECT_EQ(second.people[i].pose.state, TrackingState::kTracked);
+    EXPECT_EQ(first.people[i].pose.state, TrackingState::kDetected);
+    // Each person's keypoints went to their own back end, in frame order.
+    EXPECT_EQ(log_.made[i].frames, (std::vector<int64_t>{0, 1}));
+    EXPECT_EQ(log_.made[i].keypoints[1][0].px.x(), 10 + i);
+  }
 }
 
 TEST_F(FrameProcessorTest, APoseCarriesTheFrameTheEstimateAndTheSharedObjects) {
