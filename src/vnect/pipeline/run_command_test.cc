@@ -89,6 +89,11 @@ TEST(VnectRun, BadOptions) {
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --model vnect:/no/such/desc.json"),
                         "/no/such/desc.json");
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --smoothing heavy"), "'responsive'");
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --max-people 0"), "--max-people");
+  // The paper's network follows one person: asking it for more fails before any work.
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --model vnect:/no/such/desc.json " +
+                                 "--max-people 2"),
+                        "follows one person");
 }
 
 // A camera file whose floor is not a plane: an error naming it before the video is read or any

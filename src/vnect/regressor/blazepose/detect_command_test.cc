@@ -2,11 +2,14 @@
 // false (exit 0) on a photo MediaPipe finds nobody in, and clear errors (exit 1) on bad input.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -64,6 +67,29 @@ TEST(VnectDetect, WritesTheIssuesJsonAndADrawing) {
   // Joints are mm with y down: the right ankle is more than 50 cm below the pelvis.
   EXPECT_GT(j["joints_3d"][10][1].get<double>(), 500.0);
   EXPECT_TRUE(fs::file_size(dir / "out.png") > 1000);
+}
+
+// Several people: everyone on the shared photo of five children sitting in a row, each once.
+TEST(VnectDetect, FindsEveryChildOfTheRowOnce) {
+  const fs::path dir = TempDir("children");
+  const CommandResult r = RunDetect("--image " + kImages + "/more/children_sitting.jpg " +
+                                    "--max-people 6 --json " + (dir / "out.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = ReadJson(dir / "out.json");
+  EXPECT_EQ(j["image_size"], nlohmann::json({600, 400}));
+  ASSERT_EQ(j["people"].size(), 5u) << r.output;
+  std::vector<double> noses;
+  std::set<int> ids;
+  for (const nlohmann::json& person : j["people"]) {
+    ids.insert(person["id"].get<int>());
+    ASSERT_EQ(person["landmarks"].size(), 33u);
+    ASSERT_EQ(person["keypoints_2d"].size(), 21u);
+    noses.push_back(person["landmarks"][0][0].get<double>());
+  }
+  EXPECT_EQ(ids.size(), 5u);
+  // Five different children: their noses at least 60 px apart across the 600-px row.
+  std::sort(noses.begin(), noses.end());
+  for (size_t i = 1; i < noses.size(); ++i) EXPECT_GT(noses[i] - noses[i - 1], 60.0) << i;
 }
 
 TEST(VnectDetect, NobodyIsNotAnError) {
