@@ -2,6 +2,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -170,6 +173,72 @@ TEST(OpenRunOutputs, DisplayWithoutAGraphicalSessionFailsClearly) {
   EXPECT_NE(outputs.status().message().find("DISPLAY"), std::string::npos);
   if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
   if (!saved_wayland.empty()) setenv("WAYLAND_DISPLAY", saved_wayland.c_str(), 1);
+}
+
+// Several people: a people line per frame (ascending ids, everyone's single-person fields, an
+// empty list for nobody) and one BVH per person from the frame they appear to the end.
+TEST(OpenRunOutputs, SeveralPeopleGetPeopleLinesAndABvhEach) {
+  fs::path dir = TempDir("people");
+  RunOutputsOptions options;
+  options.max_people = 2;
+  options.json_path = (dir / "poses.jsonl").string();
+  options.bvh_path = (dir / "motion.bvh").string();
+  auto outputs = OpenRunOutputs(options, kStream);
+  ASSERT_TRUE(outputs.ok()) << outputs.status().ToString();
+  for (int i = 0; i < 5; ++i) {
+    FrameResult result = ResultAt(i, /*tracked=*/i != 2);
+    if (!result.people.empty()) result.people.front().track_id = 3;
+    if (i >= 3) {  // A second person, id 1, listed first by the regressor.
+      PersonResult second = ResultAt(i, true).people.front();
+      second.track_id = 1;
+      second.pose.root_mm.x() = 700;
+      result.people.insert(result.people.begin(), second);
+    }
+    ASSERT_TRUE((*outputs)->Write(result).ok());
+  }
+  ASSERT_TRUE((*outputs)->Finish().ok());
+  const std::string bvh_1 = (dir / "motion.1.bvh").string(), bvh_3 = (dir / "motion.3.bvh").string();
+  EXPECT_EQ((*outputs)->files(), (std::vector<std::string>{options.json_path, bvh_1, bvh_3}));
+  EXPECT_FALSE(fs::exists(options.bvh_path));
+
+  std::ifstream lines(options.json_path);
+  std::vector<nlohmann::json> parsed;
+  for (std::string line; std::getline(lines, line);) parsed.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(parsed.size(), 5u);
+  EXPECT_EQ(parsed[2]["frame"], 2);
+  EXPECT_EQ(parsed[2]["people"], nlohmann::json::array());
+  ASSERT_EQ(parsed[4]["people"].size(), 2u);
+  EXPECT_EQ(parsed[4]["people"][0]["id"], 1);
+  EXPECT_EQ(parsed[4]["people"][1]["id"], 3);
+  EXPECT_EQ(parsed[4]["people"][0]["root_mm"][0], 700.0);
+  EXPECT_EQ(parsed[4]["people"][1]["state"], "tracked");
+  EXPECT_FALSE(parsed[4]["people"][1].contains("frame"));  // Once, on the line.
+  // A person's fields are their single-person pose line's.
+  nlohmann::json single = PoseToJson(ResultAt(4, true).people.front().pose);
+  single.erase("frame");
+  single.erase("timestamp_us");
+  nlohmann::json written = parsed[4]["people"][1];
+  written.erase("id");
+  EXPECT_EQ(written, single);
+
+  auto clip_3 = ReadBvh(bvh_3);
+  auto clip_1 = ReadBvh(bvh_1);
+  ASSERT_TRUE(clip_3.ok() && clip_1.ok());
+  EXPECT_EQ(clip_3->num_frames(), 5);  // From frame 0; frame 2 holds the last pose.
+  EXPECT_EQ(clip_1->num_frames(), 2);  // From frame 3, where they appear.
+}
+
+TEST(OpenRunOutputs, SeveralPeopleWithNobodyEverInViewFailsAtFinish) {
+  fs::path dir = TempDir("nobody");
+  RunOutputsOptions options;
+  options.max_people = 3;
+  options.bvh_path = (dir / "motion.bvh").string();
+  auto outputs = OpenRunOutputs(options, kStream);
+  ASSERT_TRUE(outputs.ok()) << outputs.status().ToString();
+  ASSERT_TRUE((*outputs)->Write(ResultAt(0, false)).ok());
+  const Status finished = (*outputs)->Finish();
+  EXPECT_FALSE(finished.ok());
+  EXPECT_NE(finished.message().find("nobody was in view"), std::string::npos) << finished.ToString();
 }
 
 }  // namespace
