@@ -28,12 +28,20 @@ struct RegressorFactoryOptions {
   // MediaPipe Holistic's hand path on top of the body (--hands; BlazePose models only): every
   // person gets their hands (PersonEstimate::hands). Needs the two hand models in model_dir.
   bool hands = false;
+  // People followed at once (BlazePose only: the location-map network is single-person), >= 1.
+  int max_people = 1;
+  // Copies of the per-person network, one per worker that follows people side by side, >= 1.
+  int person_workers = 1;
 
   Status Validate() const;
 };
 
 // $VNECT_MODEL_DIR if set, else the models/ folder of the source tree this was built from.
 std::string DefaultModelDir();
+
+// Whether `spec` can follow `max_people` people: kInvalidArgument for a location-map network
+// asked for more than one.
+Status CheckMaxPeople(const RegressorSpec& spec, int max_people);
 
 // Creates the regressor `spec` names, loading its networks (a missing model is kNotFound saying
 // how to fetch it).

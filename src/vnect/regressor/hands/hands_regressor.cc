@@ -2,12 +2,21 @@
 
 #include <chrono>
 
+#include "vnect/core/parallel_runner.h"
+
 namespace vnect::hands {
 
 StatusOr<std::vector<PersonEstimate>> HandsRegressor::Process(const cv::Mat& bgr_image,
                                                               int64_t timestamp_us) {
+  SequentialRunner sequential;
+  return ProcessWith(bgr_image, timestamp_us, sequential);
+}
+
+StatusOr<std::vector<PersonEstimate>> HandsRegressor::ProcessWith(const cv::Mat& bgr_image,
+                                                                  int64_t timestamp_us,
+                                                                  ParallelRunner& runner) {
   VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> people,
-                         body_->Process(bgr_image, timestamp_us));
+                         body_->ProcessWith(bgr_image, timestamp_us, runner));
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> present;
   for (PersonEstimate& person : people) {

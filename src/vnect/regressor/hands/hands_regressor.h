@@ -19,6 +19,9 @@ class HandsRegressor : public PoseRegressor {
 
   StatusOr<std::vector<PersonEstimate>> Process(const cv::Mat& bgr_image,
                                                 int64_t timestamp_us) override;
+  // The body regressor spreads its people over `runner` as it would alone; then the hands.
+  StatusOr<std::vector<PersonEstimate>> ProcessWith(const cv::Mat& bgr_image, int64_t timestamp_us,
+                                                    ParallelRunner& runner) override;
   void Reset() override;
   std::string name() const override { return body_->name() + "+hands"; }
   std::optional<int64_t> last_hands_us() const override { return last_hands_us_; }
