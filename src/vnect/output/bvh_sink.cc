@@ -11,7 +11,7 @@ StatusOr<std::unique_ptr<BvhSink>> BvhSink::Open(const std::string& path,
   options.frame_time_s = 1.0 / stream.fps;
   options.floor_frame = floor_frame;
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<BvhFileWriter> writer,
-                         BvhFileWriter::Open(path, options));
+                         BvhFileWriter::Open(path, options, stream.topology));
   const size_t max_pending = static_cast<size_t>(kMaxPendingS * stream.fps) + 1;
   return std::unique_ptr<BvhSink>(new BvhSink(std::move(writer), floor_frame, max_pending));
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,7 @@
 
 #include "vnect/core/status.h"
 #include "vnect/output/frame_result.h"
+#include "vnect/skeleton/skeleton_topology.h"
 
 namespace vnect {
 
@@ -14,6 +16,9 @@ namespace vnect {
 struct StreamInfo {
   double fps = 30.0;     // The source's frame rate (BVH frame time, overlay video rate).
   cv::Size frame_size;   // Pixels.
+  // The joints of every person's skeleton: the body, or (--hands) the body with both hands
+  // (skeleton/hand_topology.h). What the BVH's hierarchy holds.
+  std::shared_ptr<const SkeletonTopology> topology = SkeletonTopology::Body();
 };
 
 // One output of a run: a file, a window or a network stream (docs/architecture.md, "Sinks").

@@ -7,7 +7,7 @@ namespace vnect {
 StatusOr<std::unique_ptr<GltfSink>> GltfSink::Open(const std::string& path, AnimationFormat format,
                                                    const StreamInfo& stream) {
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<AnimationFile> file,
-                         AnimationFile::Open(path, format, 1.0 / stream.fps));
+                         AnimationFile::Open(path, format, 1.0 / stream.fps, stream.topology));
   return std::unique_ptr<GltfSink>(new GltfSink(std::move(file)));
 }
 

@@ -11,6 +11,7 @@
 #include "vnect/geometry/floor_frame.h"
 #include "vnect/pipeline/cnn_tracker_options.h"
 #include "vnect/pipeline/skeleton_tracker_back_end.h"
+#include "vnect/skeleton/hand_topology.h"
 
 namespace vnect {
 
@@ -82,7 +83,11 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& requested)
   }
   VNECT_ASSIGN_OR_RETURN(
       job->outputs_,
-      OpenRunOutputs(options.outputs, StreamInfo{.fps = job->source_->fps(), .frame_size = size}));
+      OpenRunOutputs(options.outputs,
+                     StreamInfo{.fps = job->source_->fps(),
+                                .frame_size = size,
+                                .topology = options.regressor.hands ? BodyWithHandsTopology()
+                                                                    : SkeletonTopology::Body()}));
 
   VNECT_ASSIGN_OR_RETURN(std::unique_ptr<PoseRegressor> regressor,
                          CreatePoseRegressor(options.model, options.regressor));
@@ -93,6 +98,8 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& requested)
   tracker_options.grounding.given_floor = given_floor;
   tracker_options.grounding.lock_feet = options.lock_feet;
   tracker_options.pose_prior = options.pose_prior;
+  // The regressor's hand landmarks are fitted as fingers (docs/fitting.md, "Fingers").
+  tracker_options.hands.enabled = options.regressor.hands;
   VNECT_ASSIGN_OR_RETURN(const RegressorSpec spec, ParseRegressorSpec(options.model));
   if (spec.kind == RegressorSpec::Kind::kBlazePose) {
     VNECT_ASSIGN_OR_RETURN(tracker_options.skeleton, BlazePoseSkeleton(options.person_height_mm));
