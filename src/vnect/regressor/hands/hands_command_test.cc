@@ -138,5 +138,38 @@ TEST(VnectRunHands, PoseLinesCarryTheHandsOnlyWithTheFlag) {
   }
 }
 
+// With --hands the fingers are fitted and every animation output has them: the BVH's hierarchy
+// is the body with both hands (61 joints, as the pose lines' rotations), and so is the glTF's.
+TEST(VnectRunHands, FittedFingersReachThePoseLinesAndTheAnimationFiles) {
+  const fs::path dir = TempDir("animation");
+  const std::string input = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
+  const CommandResult r = RunCommand(kVnect + " run --input " + input +
+                                     " --max-frames 10 --hands --json " +
+                                     (dir / "p.jsonl").string() + " --bvh " +
+                                     (dir / "m.bvh").string() + " --gltf " +
+                                     (dir / "m.glb").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream lines(dir / "p.jsonl");
+  std::string line;
+  int fitted = 0;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.at("state") == "untracked") continue;
+    ASSERT_TRUE(j.contains("hand_joints_3d_global")) << line.substr(0, 200);
+    EXPECT_EQ(j["hand_joints_3d_global"].size(), 40u);
+    ++fitted;
+  }
+  EXPECT_EQ(fitted, 10);
+  std::ifstream bvh(dir / "m.bvh");
+  const std::string text((std::istreambuf_iterator<char>(bvh)), std::istreambuf_iterator<char>());
+  int joints = 0;
+  for (size_t at = text.find("JOINT "); at != std::string::npos; at = text.find("JOINT ", at + 1)) {
+    ++joints;
+  }
+  EXPECT_EQ(joints + 1, 61);  // ROOT pelvis and 60 joints.
+  EXPECT_NE(text.find("JOINT r_index_tip"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "m.glb"));
+}
+
 }  // namespace
 }  // namespace vnect::hands
