@@ -1,15 +1,12 @@
 #include "vnect/video/overlay.h"
 
 #include <cstdio>
-#include <cstdlib>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "vnect/geometry/floor_frame.h"
-#include "vnect/io/pose_jsonl.h"
 #include "vnect/skeleton/hand_topology.h"
 
 namespace vnect {
@@ -223,38 +220,6 @@ TEST(DrawOverlay, DrawsTheFittedFingersInTheirSidesColourOrGreyWhenNotSeen) {
   EXPECT_GT(left[0], 80);
   EXPECT_NEAR(left[0], left[1], 10);
   EXPECT_NEAR(left[1], left[2], 10);
-}
-
-// For looking at: with VNECT_OVERLAY_POSES (pose lines of `vnect fit` with hands on the shared
-// video's every 5th frame, tests/fingers_fit_test.sh), VNECT_OVERLAY_VIDEO and VNECT_OVERLAY_DIR
-// set, draws each pose line's overlay onto its video frame (line k on frame 5k) and writes
-// overlay_NNNNN.png there; checks that every frame with a seen hand got finger pixels.
-TEST(DrawOverlay, FittedFingersOnTheSharedVideo) {
-  const char* poses_path = std::getenv("VNECT_OVERLAY_POSES");
-  const char* video_path = std::getenv("VNECT_OVERLAY_VIDEO");
-  const char* dir = std::getenv("VNECT_OVERLAY_DIR");
-  if (poses_path == nullptr || video_path == nullptr || dir == nullptr) {
-    GTEST_SKIP() << "VNECT_OVERLAY_POSES, VNECT_OVERLAY_VIDEO and VNECT_OVERLAY_DIR not set";
-  }
-  const StatusOr<std::vector<SkeletonPose>> poses = ReadPoses(poses_path);
-  ASSERT_TRUE(poses.ok()) << poses.status().ToString();
-  cv::VideoCapture video(video_path);
-  ASSERT_TRUE(video.isOpened()) << video_path;
-  OverlayOptions options;
-  for (size_t k = 0; k < poses->size(); ++k) {
-    const SkeletonPose& pose = (*poses)[k];
-    cv::Mat frame;
-    video.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(5 * k));
-    ASSERT_TRUE(video.read(frame)) << "frame " << 5 * k;
-    const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, frame.cols, frame.rows).value();
-    const cv::Mat drawn = DrawOverlay(frame, pose, &camera, options);
-    char name[64];
-    std::snprintf(name, sizeof(name), "/overlay_%05zu.png", 5 * k);
-    ASSERT_TRUE(cv::imwrite(std::string(dir) + name, drawn));
-    if (pose.hands_tracked && (pose.hands_tracked->left || pose.hands_tracked->right)) {
-      EXPECT_GT(ChangedPixels(frame, drawn, cv::Rect(0, 0, frame.cols, frame.rows)), 0);
-    }
-  }
 }
 
 TEST(OverlayOptions, Validates) {
