@@ -28,8 +28,7 @@ vnect_script_test(gltf_vrma_threejs gltf_vrma_threejs_test.sh 180
 # missing, hands swapped); its BVH has them, and three.js imports them where vnect put them.
 vnect_script_test(fingers_fit fingers_fit_test.sh 300
   $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
-# Blender 3.4's BVH importer takes what `vnect fit --bvh` and `vnect run --bvh` write (skipped
-# where blender is not installed: it is not part of scripts/setup.sh, being large).
+# Blender 3.4's BVH importer takes what `vnect fit --bvh` and `vnect run --bvh` write.
 vnect_script_test(bvh_blender_import bvh_blender_test.sh 300
   $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 # The live viewer page in headless Chromium draws what `vnect run --websocket` serves.

@@ -4,8 +4,8 @@
 # clean and varied: landmark noise x0.5, x1, x2 (nominal: 4 mm on the world landmarks, 2 px on the
 # image ones), the right hand missing for frames 10-19, the hands swapped in frame 25. Checks with
 # tools/check_fitted_fingers.py (positions vs the clean world landmarks, constant bone lengths, no
-# finger bent backwards, hands_tracked), and that the BVH (--bvh) has every finger joint and is
-# imported by three.js where node_modules are installed.
+# finger bent backwards, hands_tracked), and that the BVH (--bvh) has every finger joint, where
+# three.js's BVHLoader and Blender's importer put them (each a failure under CI when missing).
 # Usage: fingers_fit_test.sh VNECT_BINARY DATA_DIR SOURCE_DIR
 set -euo pipefail
 VNECT=$1
@@ -69,12 +69,13 @@ for hand in r l; do
     grep -q "JOINT ${hand}_${joint}\$" "$WORK/hands.bvh" || fail "BVH: no joint ${hand}_${joint}"
   done
 done
-# three.js's BVHLoader imports it with every finger joint where vnect fitted it (camera frame:
-# BVH = 0.1 (x, -y, -z) of the pose line's camera space, last frame), 0.001 BVH units = 0.01 mm.
-if [ -d "$SRC/tools/js/node_modules/three" ]; then
-  "$VNECT" fit --observations "$WORK/clean.jsonl" --out "$WORK/camera_poses.jsonl" \
-    --bvh "$WORK/camera.bvh" --bvh-frame camera 2>/dev/null
-  python3 - "$WORK/camera_poses.jsonl" "$WORK/expected.json" <<'PY'
+# three.js's BVHLoader and Blender's importer bring it in with every finger joint where vnect fitted
+# it (camera frame: BVH = 0.1 (x, -y, -z) of the pose line's camera space, last frame), within
+# 0.001 BVH units = 0.01 mm in three.js (float64) and 0.005 = 0.05 mm in Blender, which poses bones
+# in float32 (0.0009 measured, at joints some 300 units from the origin).
+"$VNECT" fit --observations "$WORK/clean.jsonl" --out "$WORK/camera_poses.jsonl" \
+  --bvh "$WORK/camera.bvh" --bvh-frame camera 2>/dev/null
+python3 - "$WORK/camera_poses.jsonl" "$WORK/expected.json" <<'PY'
 import json, sys
 body = ["head_top", "neck", "r_shoulder", "r_elbow", "r_wrist", "l_shoulder", "l_elbow", "l_wrist",
         "r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle", "pelvis", "spine", "head",
@@ -88,11 +89,20 @@ points = last["joints_3d_global"] + last["hand_joints_3d_global"]
 joints = {n: [0.1 * p[0], -0.1 * p[1], -0.1 * p[2]] for n, p in zip(names, points)}
 json.dump({"frames": len(poses), "joints": joints}, open(sys.argv[2], "w"))
 PY
+if [ -d "$SRC/tools/js/node_modules/three" ]; then
   node "$SRC/tools/js/check_bvh_joints.mjs" "$WORK/camera.bvh" "$WORK/expected.json" 0.001 ||
     fail "three.js: the fingers are not where vnect fitted them"
 else
   [ "${CI:-}" = "true" ] && fail "three.js is not installed (tools/js/node_modules)"
   echo "three.js not installed: BVH import not checked"
+fi
+if command -v blender >/dev/null; then
+  blender -b --factory-startup --python-exit-code 1 -P "$SRC/tools/blender/check_bvh.py" -- \
+    "$WORK/camera.bvh" 61 42 "$WORK/expected.json" 0.005 | grep '^check_bvh:' ||
+    fail "Blender: the fingers are not where vnect fitted them"
+else
+  [ "${CI:-}" = "true" ] && fail "Blender is not installed (scripts/setup.sh installs it)"
+  echo "Blender not installed: BVH import not checked"
 fi
 # The web viewer draws the fingers of these pose lines (replayed to its WebSocket by Playwright).
 CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
