@@ -40,9 +40,9 @@ vnect_script_test(display_xvfb display_xvfb_test.sh 180 $<TARGET_FILE:vnect> ${V
 vnect_script_test(vmc_oscdump vmc_oscdump_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
 # The live path: an HTTP MJPEG stream served by FFmpeg at the video's frame rate.
 # Two people side by side (the shared video and its mirror): both tracked, one id each, keypoints
-# as a single-person run on each half gives (issue 10).
+# as a single-person run on each half gives (issue 10); the web viewer draws both.
 vnect_script_test(multi_person_halves multi_person_halves_test.sh 900 $<TARGET_FILE:vnect>
-                  ${VNECT_DATA_DIR})
+                  ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 
 vnect_script_test(live_stream live_stream_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
 

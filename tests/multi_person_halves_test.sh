@@ -3,11 +3,13 @@
 # `vnect run --max-people 2` must track both in every frame, each keeping one id throughout, with
 # each person's keypoints within a median 1 px of a single-person run on their half of the frame
 # alone (tests/check_people_halves.py). The halves are cut from the two-person video losslessly
-# (FFV1), so all three runs see the same pixels.
-# Usage: multi_person_halves_test.sh VNECT_BINARY DATA_DIR
+# (FFV1), so all three runs see the same pixels. The web viewer (headless Chromium, its pose lines
+# replayed to its WebSocket) draws both, each in their colour, side by side.
+# Usage: multi_person_halves_test.sh VNECT_BINARY DATA_DIR SOURCE_DIR
 set -euo pipefail
 VNECT=$1
 DATA=$2
+SRC=$3
 source "$(dirname "$0")/script_test_lib.sh"
 ffmpeg -loglevel error -i "$DATA/video/single_person_white_bg.mp4" \
   -filter_complex "[0]hflip[m];[0][m]hstack" -y "$WORK/two.mp4"
@@ -26,4 +28,12 @@ for id in $(python3 -c "import json; print(' '.join(sorted({str(p['id']) for l i
   grep -q "^Frames: $frames\$" "$WORK/two.$id.bvh" || fail "two.$id.bvh does not hold $frames frames"
 done
 [ ! -e "$WORK/two.bvh" ] || fail "two.bvh written beside the per-person files"
+CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
+if [ -d "$SRC/tools/js/node_modules/playwright-core" ] && [ -x "$CHROMIUM" ]; then
+  CHROMIUM=$CHROMIUM node "$SRC/tools/js/check_viewer.mjs" "$SRC/tools/web/viewer.html" 8766 60 people \
+    "$WORK/two.jsonl" || fail "the viewer does not draw both people"
+else
+  [ "${CI:-}" = "true" ] && fail "Chromium or playwright-core is not installed"
+  echo "Chromium or playwright-core not installed: viewer not checked"
+fi
 echo "PASSED"

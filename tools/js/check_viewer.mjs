@@ -6,7 +6,9 @@
 //   drawn under the skeleton: its rows span the skeleton's lowest row (the feet stand on it);
 // * vrm (after floor; VIEWER_HTML an http:// URL of the page with &vrm=… in it): also waits for the
 //   page to show that VRM avatar, and the mannequin check looks at it;
-// * hands: also checks that fitted fingers are drawn (the hand colour, both hands).
+// * hands: also checks that fitted fingers are drawn (the hand colour, both hands);
+// * people (a several-people stream, --max-people above 1): instead of the one-person checks, every
+//   person the status lists is drawn upright and person-sized in their own colour, side by side.
 // With REPLAY.jsonl, the page's WebSocket is answered by Playwright with that file's pose lines
 // (30 a second) instead of a running server.
 // Usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES [MODES [REPLAY.jsonl]]   (env CHROMIUM:
@@ -21,6 +23,7 @@ const modes = new Set((modesArg || '-').split(','));
 const wantFloor = modes.has('floor');
 const wantVrm = modes.has('vrm');
 const wantHands = modes.has('hands');
+const wantPeople = modes.has('people');
 if (!viewerPath || !port || !minFramesArg) {
   console.error('usage: node check_viewer.mjs VIEWER_HTML PORT MIN_FRAMES');
   process.exit(2);
@@ -41,6 +44,79 @@ const HAND_RGB = [0xff, 0x44, 0xcc];  // viewer.html's HAND_COLOUR.
 // Hand pixels expected at least: two hands of 25 lines 2 px wide, a few px long each at a full
 // body's scale (the shared video's fit: 125).
 const MIN_HAND_PIXELS = 60;
+// viewer.html's PERSON_COLOURS, by id; several people are drawn smaller (they share the window),
+// so a person need span only a quarter of its height.
+const PERSON_RGB = [[0x28, 0xa0, 0xff], [0xff, 0xc8, 0x28], [0xe6, 0x50, 0xe6], [0x50, 0xe6, 0x50],
+                    [0xff, 0x3c, 0x3c], [0x5a, 0xff, 0xff]];
+const MIN_PERSON_HEIGHT_FRACTION = 0.25;
+const MIN_PERSON_PIXELS = 300;
+
+// One person: an upright, person-sized skeleton, the mannequin to its right, and what MODES ask.
+async function checkOnePerson(status, scan) {
+  const drawing = await scan(BONE_RGB);
+  const fraction = drawing.count ? (drawing.bottom - drawing.top) / drawing.height : 0;
+  console.log(`status "${status}"; ${drawing.count} bone pixels spanning rows ` +
+              `${drawing.top}..${drawing.bottom} (${(100 * fraction).toFixed(0)}% of the height)`);
+  const mannequin = await scan(null, STATUS_ROWS);
+  const mannequinFraction = mannequin.count ? (mannequin.bottom - mannequin.top) / mannequin.height : 0;
+  console.log(`mannequin: ${mannequin.count} grey pixels spanning rows ${mannequin.top}..` +
+              `${mannequin.bottom}, mean column ${mannequin.column.toFixed(0)} (the skeleton's ` +
+              `${drawing.column.toFixed(0)})`);
+  if (mannequin.count < MIN_MANNEQUIN_PIXELS || mannequinFraction < MIN_HEIGHT_FRACTION ||
+      !(mannequin.column > drawing.column)) {
+    problems.push(`no person-sized mannequin right of the skeleton: ${mannequin.count} pixels over ` +
+                  `${(100 * mannequinFraction).toFixed(0)}% of the height, mean column ${mannequin.column}`);
+  }
+  if (!/\(tracked\)/.test(status)) problems.push(`status does not show a tracked frame: "${status}"`);
+  if (wantFloor) {
+    const floor = await scan(FLOOR_RGB);
+    console.log(`floor: ${floor.count} grid pixels spanning rows ${floor.top}..${floor.bottom}`);
+    if (!/floor (estimated|given)/.test(status)) problems.push(`no floor in the status: "${status}"`);
+    if (floor.count < MIN_FLOOR_PIXELS) {
+      problems.push(`${floor.count} floor grid pixels, expected at least ${MIN_FLOOR_PIXELS}`);
+    } else if (drawing.bottom < floor.top || drawing.bottom > floor.bottom) {
+      problems.push(`the skeleton's lowest row ${drawing.bottom} is not on the floor grid ` +
+                    `(rows ${floor.top}..${floor.bottom})`);
+    }
+  }
+  if (wantHands) {
+    const hands = await scan(HAND_RGB);
+    console.log(`hands: ${hands.count} finger pixels spanning rows ${hands.top}..${hands.bottom}`);
+    if (hands.count < MIN_HAND_PIXELS) {
+      problems.push(`${hands.count} finger pixels, expected at least ${MIN_HAND_PIXELS}`);
+    }
+  }
+  if (fraction < MIN_HEIGHT_FRACTION) {
+    problems.push(`the skeleton spans ${(100 * fraction).toFixed(0)}% of the height, ` +
+                  `expected at least ${100 * MIN_HEIGHT_FRACTION}%`);
+  }
+}
+// Several people: the status "frame F: N in view (ids)" and, for each id, its colour's pixels.
+async function checkPeople(status, scan) {
+  const listed = status.match(/: (\d+) in view \(([\d, ]*)\)/);
+  if (!listed) {
+    problems.push(`status does not list the people in view: "${status}"`);
+    return;
+  }
+  const ids = listed[2].split(',').map(Number);
+  if (ids.length < 2) problems.push(`expected several people in view, the status says "${status}"`);
+  const columns = [];
+  for (const id of ids) {
+    const person = await scan(PERSON_RGB[id % PERSON_RGB.length]);
+    const fraction = person.count ? (person.bottom - person.top) / person.height : 0;
+    console.log(`person ${id}: ${person.count} pixels spanning rows ${person.top}..${person.bottom} ` +
+                `(${(100 * fraction).toFixed(0)}% of the height), mean column ${person.column.toFixed(0)}`);
+    if (person.count < MIN_PERSON_PIXELS || fraction < MIN_PERSON_HEIGHT_FRACTION) {
+      problems.push(`person ${id} is not drawn person-sized: ${person.count} pixels over ` +
+                    `${(100 * fraction).toFixed(0)}% of the height`);
+    }
+    columns.push(person.column);
+  }
+  const sorted = [...columns].sort((a, b) => a - b);
+  for (let k = 1; k < sorted.length; ++k) {
+    if (sorted[k] - sorted[k - 1] < 20) problems.push(`people drawn on top of each other: columns ${columns}`);
+  }
+}
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -110,43 +186,7 @@ try {
     return { count, top, bottom, height: canvas.height, column: count ? columns / count : -1 };
   }, [rgb, firstRow]);
   if (process.env.SCREENSHOT) await page.screenshot({ path: process.env.SCREENSHOT });
-  const drawing = await scan(BONE_RGB);
-  const fraction = drawing.count ? (drawing.bottom - drawing.top) / drawing.height : 0;
-  console.log(`status "${status}"; ${drawing.count} bone pixels spanning rows ` +
-              `${drawing.top}..${drawing.bottom} (${(100 * fraction).toFixed(0)}% of the height)`);
-  const mannequin = await scan(null, STATUS_ROWS);
-  const mannequinFraction = mannequin.count ? (mannequin.bottom - mannequin.top) / mannequin.height : 0;
-  console.log(`mannequin: ${mannequin.count} grey pixels spanning rows ${mannequin.top}..` +
-              `${mannequin.bottom}, mean column ${mannequin.column.toFixed(0)} (the skeleton's ` +
-              `${drawing.column.toFixed(0)})`);
-  if (mannequin.count < MIN_MANNEQUIN_PIXELS || mannequinFraction < MIN_HEIGHT_FRACTION ||
-      !(mannequin.column > drawing.column)) {
-    problems.push(`no person-sized mannequin right of the skeleton: ${mannequin.count} pixels over ` +
-                  `${(100 * mannequinFraction).toFixed(0)}% of the height, mean column ${mannequin.column}`);
-  }
-  if (!/\(tracked\)/.test(status)) problems.push(`status does not show a tracked frame: "${status}"`);
-  if (wantFloor) {
-    const floor = await scan(FLOOR_RGB);
-    console.log(`floor: ${floor.count} grid pixels spanning rows ${floor.top}..${floor.bottom}`);
-    if (!/floor (estimated|given)/.test(status)) problems.push(`no floor in the status: "${status}"`);
-    if (floor.count < MIN_FLOOR_PIXELS) {
-      problems.push(`${floor.count} floor grid pixels, expected at least ${MIN_FLOOR_PIXELS}`);
-    } else if (drawing.bottom < floor.top || drawing.bottom > floor.bottom) {
-      problems.push(`the skeleton's lowest row ${drawing.bottom} is not on the floor grid ` +
-                    `(rows ${floor.top}..${floor.bottom})`);
-    }
-  }
-  if (wantHands) {
-    const hands = await scan(HAND_RGB);
-    console.log(`hands: ${hands.count} finger pixels spanning rows ${hands.top}..${hands.bottom}`);
-    if (hands.count < MIN_HAND_PIXELS) {
-      problems.push(`${hands.count} finger pixels, expected at least ${MIN_HAND_PIXELS}`);
-    }
-  }
-  if (fraction < MIN_HEIGHT_FRACTION) {
-    problems.push(`the skeleton spans ${(100 * fraction).toFixed(0)}% of the height, ` +
-                  `expected at least ${100 * MIN_HEIGHT_FRACTION}%`);
-  }
+  await (wantPeople ? checkPeople : checkOnePerson)(status, scan);
 } catch (error) {
   problems.push(String(error));
 } finally {
