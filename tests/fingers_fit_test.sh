@@ -104,13 +104,5 @@ else
   [ "${CI:-}" = "true" ] && fail "Blender is not installed (scripts/setup.sh installs it)"
   echo "Blender not installed: BVH import not checked"
 fi
-# The web viewer draws the fingers of these pose lines (replayed to its WebSocket by Playwright).
-CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
-if [ -d "$SRC/tools/js/node_modules/playwright-core" ] && [ -x "$CHROMIUM" ]; then
-  CHROMIUM=$CHROMIUM node "$SRC/tools/js/check_viewer.mjs" "$SRC/tools/web/viewer.html" 8765 42 hands \
-    "$WORK/clean_poses.jsonl" || fail "the viewer does not draw the fingers"
-else
-  [ "${CI:-}" = "true" ] && fail "Chromium or playwright-core is not installed"
-  echo "Chromium or playwright-core not installed: viewer not checked"
-fi
+expect_viewer_draws "$WORK/clean_poses.jsonl" 42 hands "the fingers"
 echo "PASSED"

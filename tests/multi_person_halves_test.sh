@@ -28,12 +28,5 @@ for id in $(python3 -c "import json; print(' '.join(sorted({str(p['id']) for l i
   grep -q "^Frames: $frames\$" "$WORK/two.$id.bvh" || fail "two.$id.bvh does not hold $frames frames"
 done
 [ ! -e "$WORK/two.bvh" ] || fail "two.bvh written beside the per-person files"
-CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
-if [ -d "$SRC/tools/js/node_modules/playwright-core" ] && [ -x "$CHROMIUM" ]; then
-  CHROMIUM=$CHROMIUM node "$SRC/tools/js/check_viewer.mjs" "$SRC/tools/web/viewer.html" 8766 60 people \
-    "$WORK/two.jsonl" || fail "the viewer does not draw both people"
-else
-  [ "${CI:-}" = "true" ] && fail "Chromium or playwright-core is not installed"
-  echo "Chromium or playwright-core not installed: viewer not checked"
-fi
+expect_viewer_draws "$WORK/two.jsonl" 60 people "both people"
 echo "PASSED"

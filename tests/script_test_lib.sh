@@ -52,3 +52,19 @@ expect_outputs_hold() {
   leftovers=$(ls -A "$1" | grep -v -x -e poses.jsonl -e motion.bvh -e overlay.mp4 || true)
   [ -z "$leftovers" ] || fail "$3: temporaries left: $leftovers"
 }
+
+# expect_viewer_draws POSES MIN_FRAMES MODES WHAT: the web viewer (tools/web/viewer.html) in
+# headless Chromium, its WebSocket answered with the pose lines of POSES, passes
+# tools/js/check_viewer.mjs's checks for MODES; needs SRC (the source tree). Where Chromium or
+# playwright-core is missing it says so and returns (a failure under CI).
+expect_viewer_draws() {
+  local chromium=${CHROMIUM:-/usr/bin/chromium}
+  if [ ! -d "$SRC/tools/js/node_modules/playwright-core" ] || [ ! -x "$chromium" ]; then
+    [ "${CI:-}" = "true" ] && fail "Chromium or playwright-core is not installed"
+    echo "Chromium or playwright-core not installed: the viewer not checked"
+    return 0
+  fi
+  # The port is never opened: Playwright answers the page's WebSocket itself.
+  CHROMIUM=$chromium node "$SRC/tools/js/check_viewer.mjs" "$SRC/tools/web/viewer.html" 8765 "$2" \
+    "$3" "$1" || fail "the viewer does not draw $4"
+}
