@@ -21,9 +21,13 @@ vnect_script_test(bvh_threejs_import bvh_threejs_test.sh 120
 vnect_script_test(bvh_threejs_hands_import bvh_threejs_hands_test.sh 120
   $<TARGET_FILE:hand_skeleton_bvh_test> ${CMAKE_SOURCE_DIR}/tools/js)
 # three.js's GLTFLoader and @pixiv/three-vrm(-animation) play what `vnect fit --gltf --vrma` and
-# `vnect avatar` write, each joint where it was fitted; bad paths fail before any work.
-vnect_script_test(gltf_vrma_threejs gltf_vrma_threejs_test.sh 180
+# `vnect avatar` write, each joint (fingers too) where it was fitted; bad paths fail before any work.
+vnect_script_test(gltf_vrma_threejs gltf_vrma_threejs_test.sh 300
   $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR}/tools/js)
+# Blender 3.4's glTF importer takes what `vnect fit --gltf` writes: an armature, the action, the
+# joints where they were fitted (skipped where blender is missing, a failure under CI).
+vnect_script_test(gltf_blender_import gltf_blender_test.sh 300
+  $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 # `vnect fit` fits the fingers to MediaPipe Holistic's hand landmarks (clean, noisy, a hand
 # missing, hands swapped); its BVH has them, and three.js imports them where vnect put them.
 vnect_script_test(fingers_fit fingers_fit_test.sh 300

@@ -17,6 +17,7 @@
 #include "vnect/io/bvh_writer.h"
 #include "vnect/io/observation_jsonl.h"
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/skeleton/hand_topology.h"
 
 namespace vnect::app {
 namespace {
@@ -148,12 +149,17 @@ int RunFit(int argc, char** argv) {
     }
   }
 
+  // Observations with the "hands" field (`vnect detect --hands`): fit the fingers too.
+  const bool fit_hands =
+      !raw && std::any_of(observations->begin(), observations->end(),
+                          [](const Observation& o) { return o.hands.left || o.hands.right; });
   // The animation files open before the fit, so a path that cannot be written fails first.
   std::vector<std::unique_ptr<AnimationFile>> animation_files;
   for (const auto& [path, format] : {std::pair{gltf_path, AnimationFormat::kGltf},
                                      std::pair{vrma_path, AnimationFormat::kVrma}}) {
     if (path.empty()) continue;
-    auto file = AnimationFile::Open(path, format, MedianFrameTimeS(*observations));
+    auto file = AnimationFile::Open(path, format, MedianFrameTimeS(*observations),
+                                    fit_hands ? BodyWithHandsTopology() : SkeletonTopology::Body());
     if (!file.ok()) return Fail(file.status());
     animation_files.push_back(*std::move(file));
   }
@@ -171,9 +177,7 @@ int RunFit(int argc, char** argv) {
     options.grounding.enabled = !no_grounding;
     options.grounding.given_floor = *given_floor;
     options.pose_prior.lower_body = *lower_body_pose;
-    // Observations with the "hands" field (`vnect detect --hands`): fit the fingers too.
-    options.hands.enabled = std::any_of(observations->begin(), observations->end(),
-                                        [](const Observation& o) { return o.hands.left || o.hands.right; });
+    options.hands.enabled = fit_hands;
     auto tracker = SkeletonTracker::Create(options);
     if (!tracker.ok()) return Fail(tracker.status());
     if (calibration_frames > 0) {

@@ -5,6 +5,7 @@ vnect_module(io
     bvh_reader.cc
     bvh_writer.cc
     gltf_model.cc
+    gltf_rest_skeleton.cc
     gltf_writer.cc
     fitted_hands_json.cc
     hands_json.cc
@@ -25,6 +26,7 @@ vnect_test(io_test
     atomic_output_file_test.cc
     bvh_reader_test.cc
     bvh_writer_test.cc
+    gltf_rest_skeleton_test.cc
     gltf_writer_test.cc
     hands_json_test.cc
     mocap_clip_test.cc

@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <utility>
 
 namespace vnect {
@@ -13,6 +15,11 @@ std::string TempPath(const std::string& path) { return path + ".tmp"; }
 }  // namespace
 
 StatusOr<AtomicOutputFile> AtomicOutputFile::Open(const std::string& path) {
+  // A folder in the way would fail only at Commit(), after all the work.
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    return InvalidArgumentError("cannot write output file '" + path + "': it is a folder");
+  }
   auto stream = std::make_unique<std::ofstream>(TempPath(path), std::ios::binary | std::ios::trunc);
   if (!stream->is_open()) {
     return NotFoundError("cannot create output file '" + TempPath(path) + "': " +

@@ -14,7 +14,8 @@ namespace vnect {
 // looking complete. Every tool that writes output files uses this. Move-only, thread-compatible.
 class AtomicOutputFile {
  public:
-  // Creates `path.tmp` for writing. Fails if it cannot be created (missing folder, permissions).
+  // Creates `path.tmp` for writing. Fails if it cannot be created (missing folder, permissions)
+  // or if `path` is a folder (which the rename at Commit() could not replace).
   static StatusOr<AtomicOutputFile> Open(const std::string& path);
 
   AtomicOutputFile(AtomicOutputFile&&) noexcept;

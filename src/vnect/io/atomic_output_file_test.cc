@@ -56,5 +56,15 @@ TEST(AtomicOutputFile, OpenInMissingFolderFails) {
   EXPECT_NE(file.status().message().find("no/such/folder/x.jsonl.tmp"), std::string::npos);
 }
 
+TEST(AtomicOutputFile, OpenOnAFolderFailsAndCreatesNothing) {
+  const std::string path = TestPath("a_folder");
+  fs::create_directories(path);
+  const auto file = AtomicOutputFile::Open(path);
+  ASSERT_FALSE(file.ok());
+  EXPECT_NE(file.status().message().find("'" + path + "': it is a folder"), std::string::npos)
+      << file.status().ToString();
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+}
+
 }  // namespace
 }  // namespace vnect

@@ -34,6 +34,16 @@ GltfRestPose GltfRestPoseOf(const Skeleton& skeleton) {
   return pose;
 }
 
+StatusOr<Skeleton> SkeletonOfGltfRestOffsets(std::shared_ptr<const SkeletonTopology> topology,
+                                             const std::vector<Eigen::Vector3d>& offsets_m) {
+  const FrameTransform skeleton_rest_from_gltf_rest = GltfRestFromSkeletonRest().Inverse();
+  std::vector<Eigen::Vector3d> offsets_mm;
+  for (const Eigen::Vector3d& offset : offsets_m) {
+    offsets_mm.push_back(skeleton_rest_from_gltf_rest.Direction(offset) / kMetresPerMm);
+  }
+  return Skeleton::FromRestOffsets(std::move(topology), std::move(offsets_mm));
+}
+
 Status CheckAnimationFits(const Skeleton& skeleton, const SkeletalAnimation& animation) {
   if (animation.frames() == 0) return InvalidArgumentError("no frame was written");
   if (animation.num_joints != skeleton.num_joints() ||

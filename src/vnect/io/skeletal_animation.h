@@ -24,6 +24,11 @@ struct GltfRestPose {
   Eigen::Vector3d root_m = Eigen::Vector3d::Zero();
 };
 GltfRestPose GltfRestPoseOf(const Skeleton& skeleton);
+// The other way: the skeleton of `topology` whose rest offsets in glTF's frame are `offsets_m`
+// (GltfRestPose::offsets_m, one per joint; the root's is ignored). Fails as
+// Skeleton::FromRestOffsets.
+StatusOr<Skeleton> SkeletonOfGltfRestOffsets(std::shared_ptr<const SkeletonTopology> topology,
+                                             const std::vector<Eigen::Vector3d>& offsets_m);
 
 // A skeleton's motion in glTF's frame, one sample per input frame: the root's translation and
 // every joint's rotation relative to its parent (the root's in the output frame), so that a glTF

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
+#include <utility>
 
 #include "vnect/core/joints.h"
+#include "vnect/skeleton/hand_topology.h"
 #include "vnect/skeleton/humanoid_bones.h"
 
 namespace vnect {
@@ -26,6 +28,14 @@ StatusOr<std::vector<VrmHumanBone>> VrmHumanoidOf(const SkeletonTopology& topolo
   }
   if (!missing.empty()) {
     return InvalidArgumentError("the skeleton lacks humanoid bones that VRM requires: " + missing);
+  }
+  // The fingers (optional in VRM) of a topology with hands (skeleton/hand_topology.h).
+  for (const auto& [side, prefix] : {std::pair{"right", "r_"}, std::pair{"left", "l_"}}) {
+    for (const HumanoidFingerBone& bone : kHumanoidFingerBones) {
+      const std::optional<int> joint =
+          topology.Find(std::string(prefix) + std::string(kHandJointName[bone.hand_joint]));
+      if (joint.has_value()) bones.push_back({std::string(side) + std::string(bone.vrm_name), *joint});
+    }
   }
   return bones;
 }

@@ -29,7 +29,8 @@ struct VrmHumanBone {
 // The VRM humanoid of a skeleton topology, from the mapping of skeleton/humanoid_bones.h (the one
 // table that says which joint drives which humanoid bone, for VMC as for VRM; VRM's names are its
 // names with a lower-case first letter): every bone whose joint the topology has, found by the
-// joint's name, so joints another topology adds (the fingers) map once that table names them.
+// joint's name; and, for a topology with hands (skeleton/hand_topology.h), the 15 finger bones of
+// each hand that table's kHumanoidFingerBones names (leftThumbMetacarpal … rightLittleDistal).
 // Fails, naming them, when a bone VRM requires has no joint in `topology`.
 StatusOr<std::vector<VrmHumanBone>> VrmHumanoidOf(const SkeletonTopology& topology);
 

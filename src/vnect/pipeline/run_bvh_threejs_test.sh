@@ -23,12 +23,12 @@ node "$JS/check_bvh.mjs" "$WORK/run.bvh" 21 "$frames"
 MIN_ON_FLOOR=0.70
 node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
 # The same run's glTF and VRM Animation (docs/animation_formats.md): every joint within 1 mm of the
-# pose line at 5 frames with a floor; on `vnect avatar`'s VRM, every limb, spine and neck bone
-# within 5° (the avatar keeps its own shoulders: the run's BlazePose skeleton has them level, the
-# avatar's default proportions 8.6° lower).
+# pose line at 5 frames with a floor; on the VRM of the run's skeleton (`vnect avatar
+# --skeleton-of`: the BlazePose proportions the run starts from, level shoulders), every humanoid
+# bone within 5°.
 node "$JS/check_gltf.mjs" "$WORK/run.glb" "$WORK/poses.jsonl" 1.0 5
-"$VNECT" avatar --out "$WORK/mannequin.vrm"
-node "$JS/check_vrma.mjs" "$WORK/mannequin.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5 limbs
+"$VNECT" avatar --out "$WORK/run.vrm" --skeleton-of "$WORK/run.vrma"
+node "$JS/check_vrma.mjs" "$WORK/run.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5
 # With --lock-feet the held feet are put on the floor: 90.4 % on 2026-12-18 (the 59 frames before
 # the floor is known are not locked, so issue 13's 95 % is not reached).
 "$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --lock-feet --bvh "$WORK/locked.bvh"

@@ -44,17 +44,30 @@ inline constexpr std::array<HumanoidBone, 16> kHumanoidBones = {{
 // and IP (Unity's thumb "proximal" is the metacarpal), the other fingers' from MCP, PIP and DIP.
 // Unity's Hand bone is the wrist joint above (it turns the palm); the body's hand joint between
 // them (r_hand / l_hand, at the knuckles) has no rotation of its own when the fingers are fitted.
+// VRM 1.0 names the thumb's bones anatomically (thumbMetacarpal, thumbProximal, thumbDistal, for
+// Unity's ThumbProximal, ThumbIntermediate, ThumbDistal); its other finger names are Unity's.
 struct HumanoidFingerBone {
   std::string_view unity_name;  // Without the side.
   int hand_joint;               // Index in kHandJointName.
+  std::string_view vrm_name;    // VRM 1.0's, without the side ("left" / "right" + this).
 };
 
 inline constexpr std::array<HumanoidFingerBone, 15> kHumanoidFingerBones = {{
-    {"ThumbProximal", 0},  {"ThumbIntermediate", 1},  {"ThumbDistal", 2},
-    {"IndexProximal", 4},  {"IndexIntermediate", 5},  {"IndexDistal", 6},
-    {"MiddleProximal", 8}, {"MiddleIntermediate", 9}, {"MiddleDistal", 10},
-    {"RingProximal", 12},  {"RingIntermediate", 13},  {"RingDistal", 14},
-    {"LittleProximal", 16}, {"LittleIntermediate", 17}, {"LittleDistal", 18},
+    {"ThumbProximal", 0, "ThumbMetacarpal"},
+    {"ThumbIntermediate", 1, "ThumbProximal"},
+    {"ThumbDistal", 2, "ThumbDistal"},
+    {"IndexProximal", 4, "IndexProximal"},
+    {"IndexIntermediate", 5, "IndexIntermediate"},
+    {"IndexDistal", 6, "IndexDistal"},
+    {"MiddleProximal", 8, "MiddleProximal"},
+    {"MiddleIntermediate", 9, "MiddleIntermediate"},
+    {"MiddleDistal", 10, "MiddleDistal"},
+    {"RingProximal", 12, "RingProximal"},
+    {"RingIntermediate", 13, "RingIntermediate"},
+    {"RingDistal", 14, "RingDistal"},
+    {"LittleProximal", 16, "LittleProximal"},
+    {"LittleIntermediate", 17, "LittleIntermediate"},
+    {"LittleDistal", 18, "LittleDistal"},
 }};
 
 }  // namespace vnect
