@@ -29,6 +29,13 @@ node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
 node "$JS/check_gltf.mjs" "$WORK/run.glb" "$WORK/poses.jsonl" 1.0 5
 "$VNECT" avatar --out "$WORK/run.vrm" --skeleton-of "$WORK/run.vrma"
 node "$JS/check_vrma.mjs" "$WORK/run.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5
+# With --hands the files have the fingers (61 joints): every joint within 1 mm, and on the VRM of
+# that skeleton every humanoid bone, the 30 finger bones included, within 5°.
+"$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --hands --quiet \
+  --json "$WORK/hands.jsonl" --gltf "$WORK/hands.glb" --vrma "$WORK/hands.vrma"
+node "$JS/check_gltf.mjs" "$WORK/hands.glb" "$WORK/hands.jsonl" 1.0 5
+"$VNECT" avatar --out "$WORK/hands.vrm" --skeleton-of "$WORK/hands.vrma"
+node "$JS/check_vrma.mjs" "$WORK/hands.vrm" "$WORK/hands.vrma" "$WORK/hands.jsonl" 5 5
 # With --lock-feet the held feet are put on the floor: 90.4 % on 2026-12-18 (the 59 frames before
 # the floor is known are not locked, so issue 13's 95 % is not reached).
 "$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --lock-feet --bvh "$WORK/locked.bvh"
