@@ -19,8 +19,9 @@ int Fail(const Status& status) {
 
 int RunAvatar(int argc, char** argv) {
   CLI::App app(
-      "Write the mannequin of `vnect run --gltf` (capsules on the default skeleton, T-pose) as a "
-      "VRM 1.0 avatar, which plays any VRM Animation (`--vrma`) and the live viewer shows.");
+      "Write the mannequin of `vnect run --gltf` (capsules on the default skeleton, or on the "
+      "skeleton of --skeleton-of; T-pose) as a VRM 1.0 avatar, which plays any VRM Animation "
+      "(`--vrma`) and the live viewer shows.");
   std::string out_path, skeleton_of;
   double height_mm = Skeleton::kDefaultPersonHeightMm;
   app.add_option("--out", out_path, "output .vrm file")->required();
