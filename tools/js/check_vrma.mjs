@@ -7,7 +7,7 @@
 // load_gltf_strictly.mjs), within TOLERANCE_DEG, at FRAMES frames spread over the clip. A VRM
 // Animation carries rotations and an avatar keeps its own shape, so the rigid groups (the hips',
 // the chest's and the hands' children) point as the pose line's only on an avatar of the fitted
-// proportions: `vnect avatar --proportions-of FILE.vrma`.
+// proportions: `vnect avatar --skeleton-of FILE.vrma`.
 // Usage: node check_vrma.mjs AVATAR.vrm FILE.vrma POSES.jsonl TOLERANCE_DEG FRAMES
 import { AnimationMixer, LoopOnce, Vector3 } from 'three';
 import { VRMLoaderPlugin } from '@pixiv/three-vrm';
@@ -42,9 +42,6 @@ if (vrm && vrmAnimation) {
       problems.push(`${track.name}: ${track.times.length} keys for ${poses.length} pose lines`);
     }
   }
-  // The avatar's joints by name: its humanoid bones' nodes and the leaves below them.
-  const nodes = new Map();
-  vrm.scene.traverse((o) => { if (JOINT_NAMES.includes(o.name)) nodes.set(o.name, o); });
   const bones = Object.entries(vrm.humanoid.humanBones).map(([bone, { node }]) => ({ bone, node }));
   humanoidBones = bones.length;
   const animated = new Set(vrmAnimation.humanoidTracks.rotation.keys());
