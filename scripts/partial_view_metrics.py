@@ -7,9 +7,10 @@ Prints, for RUN: frames tracked; per joint the network's mean keypoint confidenc
 "joint_confidence" (when present); the median distance of the fitted joints' projection to the
 network's confident keypoints (confidence >= 0.5), px; the fitted 2D motion's mean |second
 difference| against the raw keypoints' on the same confident joints (ratio > 1: the fit is
-steadier); the smallest joint depth, mm; per joint the mean |second difference| of the
-root-relative fitted joints, mm/frame². With --reference (a run on the uncropped video, same
+steadier), over all of them and per joint; the smallest joint depth, mm; per joint the mean
+|second difference| of the root-relative fitted joints, mm/frame². With --reference (a run on the uncropped video, same
 frames): per joint the median distance of the root-relative fitted joints to the reference's, mm.
+Per-frame medians and the worst frames are given for the reprojection and that distance.
 Standard library only.
 """
 import argparse
@@ -57,6 +58,12 @@ def mean(values):
     return statistics.fmean(values) if values else float("nan")
 
 
+def worst(value_of_frame, count=8):
+    """The `count` frames with the largest values, [[frame, value], ...], largest first."""
+    ranked = sorted(value_of_frame.items(), key=lambda item: -item[1])[:count]
+    return [[frame, round(value, 1)] for frame, value in ranked]
+
+
 def report(lines, camera, size, reference=None):
     out = {"frames": len(lines), "tracked": sum(1 for l in lines if tracked(l))}
     poses = [l for l in lines if tracked(l)]
@@ -68,8 +75,10 @@ def report(lines, camera, size, reference=None):
             name: round(mean([p["joint_confidence"][j] for p in poses]), 3)
             for j, name in enumerate(JOINTS)}
     reprojection = []
+    reprojection_of_frame = {}
     min_depth = math.inf
     for p in poses:
+        first = len(reprojection)
         for j in range(len(JOINTS)):
             z = p["joints_3d_global"][j][2]
             min_depth = min(min_depth, z)
@@ -77,10 +86,16 @@ def report(lines, camera, size, reference=None):
             if k[2] >= CONFIDENT:
                 uv = project(p["joints_3d_global"][j], camera)
                 reprojection.append(dist(uv, k[:2]) if uv else 1e6)
+        if len(reprojection) > first:
+            reprojection_of_frame[p["frame"]] = median(reprojection[first:])
     out["reprojection_median_px"] = round(median(reprojection), 2)
+    out["reprojection_per_frame_median_px"] = round(median(list(reprojection_of_frame.values())), 2)
+    out["reprojection_worst_frames_px"] = worst(reprojection_of_frame)
     out["min_joint_depth_mm"] = round(min_depth, 1)
     # 2D steadiness on consecutive tracked frames where the joint is confidently seen in all three.
     fitted_2d, raw_2d = [], []
+    fitted_2d_of = {name: [] for name in JOINTS}
+    raw_2d_of = {name: [] for name in JOINTS}
     accel = {name: [] for name in JOINTS}
     by_frame = {l["frame"]: l for l in lines}
     for p in poses:
@@ -95,11 +110,17 @@ def report(lines, camera, size, reference=None):
             uv = [project(x["joints_3d_global"][j], camera) for x in (a, p, c)]
             if None in uv:
                 continue
-            fitted_2d.append(second_difference(*uv))
-            raw_2d.append(second_difference(*(x["keypoints_2d"][j][:2] for x in (a, p, c))))
+            fitted_2d_of[name].append(second_difference(*uv))
+            raw_2d_of[name].append(second_difference(*(x["keypoints_2d"][j][:2] for x in (a, p, c))))
+            fitted_2d.append(fitted_2d_of[name][-1])
+            raw_2d.append(raw_2d_of[name][-1])
     out["fitted_2d_second_difference_px"] = round(mean(fitted_2d), 3)
     out["raw_2d_second_difference_px"] = round(mean(raw_2d), 3)
     out["raw_over_fitted_2d"] = round(mean(raw_2d) / mean(fitted_2d), 2) if fitted_2d else None
+    # Per joint, where it was confidently seen in enough frames to say (10 triples).
+    out["raw_over_fitted_2d_per_joint"] = {
+        name: round(mean(raw_2d_of[name]) / mean(fitted_2d_of[name]), 2)
+        for name in JOINTS if len(fitted_2d_of[name]) >= 10}
     out["second_difference_mm"] = {name: round(mean(v), 2) for name, v in accel.items()}
     if reference is not None:
         ref = {l["frame"]: l for l in reference if tracked(l)}
@@ -109,9 +130,16 @@ def report(lines, camera, size, reference=None):
             name: round(median([dist(p["joints_3d"][j], ref[p["frame"]]["joints_3d"][j])
                                 for p in both]), 1)
             for j, name in enumerate(JOINTS)}
+        upper_of_frame = {
+            p["frame"]: [dist(p["joints_3d"][JOINTS.index(n)],
+                              ref[p["frame"]]["joints_3d"][JOINTS.index(n)]) for n in UPPER]
+            for p in both}
         out["upper_body_distance_median_mm"] = round(median(
-            [dist(p["joints_3d"][JOINTS.index(n)], ref[p["frame"]]["joints_3d"][JOINTS.index(n)])
-             for p in both for n in UPPER]), 1)
+            [d for distances in upper_of_frame.values() for d in distances]), 1)
+        upper_of_frame = {frame: median(d) for frame, d in upper_of_frame.items()}
+        out["upper_body_distance_per_frame_median_mm"] = round(median(
+            list(upper_of_frame.values())), 1)
+        out["upper_body_distance_worst_frames_mm"] = worst(upper_of_frame)
     out["states"] = "".join("." if not tracked(l) else "T" for l in lines)
     if poses and "joint_confidence" in poses[0]:
         # Where the joints marked unseen are put: inside the image or outside it.

@@ -46,6 +46,10 @@ vnect_script_test(multi_person_halves multi_person_halves_test.sh 900 $<TARGET_F
                   ${VNECT_DATA_DIR})
 
 vnect_script_test(live_stream live_stream_test.sh 120 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR})
+# Partial views (issue 14): the shared video cut to its top 300 rows and the desk-style close-up,
+# against the issue's thresholds (scripts/partial_view_metrics.py).
+vnect_script_test(partial_views partial_views_test.sh 240 $<TARGET_FILE:vnect> ${VNECT_DATA_DIR}
+                  ${CMAKE_SOURCE_DIR})
 
 # Faults mid-run (docs/run.md, "When things go wrong"). Their scratch files go to the build folder.
 function(vnect_fault_test name script timeout_s)
