@@ -7,11 +7,12 @@
 # * the desk-style close-up (head and shoulders): every frame tracked, the seen joints' fitted
 #   projection a median <= 15 px from the confident keypoints, no joint behind the camera, the legs
 #   below the frame marked unseen and steadier than the seen legs of the shared video, the fitted
-#   2D motion of the head, neck and shoulders steadier than their keypoints.
-# Two thresholds of the issue are not met today and are held at their measured level instead, so
-# that they cannot get worse unnoticed (README, "Partial views"): the cropped upper body is 26.8 mm
-# from the uncropped run's (20 asked), and the close-up's 2D motion over all confident joints is
-# 0.85x the keypoints' (the hand raised to the lens is jitterier than its keypoints).
+#   2D motion steadier than the keypoints, over all confident joints and per joint (head, neck,
+#   shoulders, the wrist raised to the lens; a solve frozen by rejected steps fails this).
+# One threshold of the issue is not met today and is held at its measured level instead, so that it
+# cannot get worse unnoticed (README, "Partial views"): the cropped upper body is 26.8 mm from the
+# uncropped run's (20 asked). The raised hand's own steadiness (1.2x) is printed, not asserted: it
+# depends sensitively on the solve's path there (0.3-1.2x, docs/fitting.md).
 # Usage: partial_views_test.sh VNECT_BINARY DATA_DIR SOURCE_DIR
 set -euo pipefail
 VNECT=$1
@@ -80,12 +81,11 @@ legs = desk["legs_second_difference_mean_mm"]
 check(legs <= seen_legs, f"close-up: legs below the frame {legs} mm/frame² <= the shared video's "
       f"seen legs' {seen_legs}")
 steadiness = desk["raw_over_fitted_2d_per_joint"]
-for name in ["head_top", "neck", "r_shoulder", "l_shoulder", "head"]:
+for name in ["head_top", "neck", "r_shoulder", "l_shoulder", "head", "r_wrist"]:
     check(steadiness.get(name, 0.0) > 1.0,
           f"close-up: {name}'s fitted 2D motion steadier than its keypoints ({steadiness.get(name)}x)")
 overall = desk["raw_over_fitted_2d"]
-check(overall >= 0.8, f"close-up: all confident joints' 2D steadiness {overall}x >= 0.8 (the issue "
-      f"asks > 1: {'met' if overall > 1 else 'NOT MET'}; raised hand r_wrist "
-      f"{steadiness.get('r_wrist')}x, r_hand {steadiness.get('r_hand')}x)")
+check(overall > 1.0, f"close-up: all confident joints' fitted 2D motion steadier than their "
+      f"keypoints ({overall}x; the raised hand r_hand {steadiness.get('r_hand')}x, not asserted)")
 sys.exit(1 if failures else 0)
 EOF

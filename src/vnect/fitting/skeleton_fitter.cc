@@ -61,6 +61,15 @@ ceres::Problem::Options ProblemOptions() {
   return options;
 }
 
+// The trust region Ceres' Levenberg–Marquardt has shrunk to after `rejected` steps in a row from
+// `options`' initial one: each rejection divides the radius by a factor that doubles, from 2.
+double RadiusAfterRejections(const ceres::Solver::Options& options, int rejected) {
+  double radius = options.initial_trust_region_radius;
+  double factor = 2.0;
+  for (int i = 0; i < rejected; ++i, factor *= 2.0) radius /= factor;
+  return radius;
+}
+
 }  // namespace
 
 StatusOr<std::unique_ptr<SkeletonFitter>> SkeletonFitter::Create(
@@ -236,7 +245,21 @@ StatusOr<FitResult> SkeletonFitter::Solve(int64_t timestamp_us) {
 
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(solver_options_, &problem_, &ceres_summary);
-  summary.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  int rejected_before = 0;
+  // Every step rejected (Ceres counts iteration 0 as a successful one): each solve starts with a
+  // trust region so large that, where the energy bends sharply (a hand raised to the lens, at the
+  // near-plane barrier), all max_iterations steps overshot and the pose stayed the last frame's.
+  // On the desk close-up that froze the fit for 17 frames while the hand rose 200 px
+  // (docs/fitting.md, "Partial views"). Go on from there with the trust region those rejections
+  // left, as one longer solve would.
+  if (ceres_summary.num_successful_steps <= 1 && ceres_summary.num_unsuccessful_steps > 0) {
+    ceres::Solver::Options resumed = solver_options_;
+    resumed.initial_trust_region_radius =
+        RadiusAfterRejections(solver_options_, ceres_summary.num_unsuccessful_steps);
+    rejected_before = ceres_summary.num_unsuccessful_steps;
+    ceres::Solve(resumed, &problem_, &ceres_summary);
+  }
+  summary.iterations = rejected_before + static_cast<int>(ceres_summary.iterations.size()) - 1;
   summary.termination = ceres::TerminationTypeToString(ceres_summary.termination_type);
 
   FitResult result;
