@@ -28,6 +28,9 @@ Status GroundPlaneEstimatorOptions::Validate() const {
       return InvalidArgumentError("ground plane speeds, distances and the prior variance must be > 0");
     }
   }
+  if (!(estimated_prior_variance_mm2 >= 0.0) || !std::isfinite(estimated_prior_variance_mm2)) {
+    return InvalidArgumentError("ground plane estimated_prior_variance_mm2 must be >= 0");
+  }
   if (!(min_duration_s >= 0.0)) return InvalidArgumentError("ground plane min_duration_s must be >= 0");
   if (min_provisional_samples < 3 || min_samples < min_provisional_samples) {
     return InvalidArgumentError("ground plane needs 3 <= min_provisional_samples <= min_samples");
@@ -51,6 +54,7 @@ void GroundPlaneEstimator::Reset() {
   has_first_sample_ = false;
   frames_since_fit_ = 0;
   estimate_ = GroundEstimate();
+  estimated_normal_.reset();
 }
 
 Eigen::Vector3d GroundPlaneEstimator::UpPrior() const {
@@ -100,7 +104,10 @@ void GroundPlaneEstimator::Add(const Joints3D& pose_in_cam,
 
 void GroundPlaneEstimator::Refit() {
   if (static_cast<int>(samples_.size()) < options_.min_provisional_samples) return;
-  const Eigen::Vector3d prior = UpPrior();
+  const bool hold_tilt = estimated_normal_.has_value() && options_.estimated_prior_variance_mm2 > 0.0;
+  const Eigen::Vector3d prior = hold_tilt ? *estimated_normal_ : UpPrior();
+  const double prior_variance_mm2 =
+      hold_tilt ? options_.estimated_prior_variance_mm2 : options_.prior_variance_mm2;
   Eigen::Vector3d normal = estimate_.plane.has_value() ? estimate_.plane->normal : prior;
   // Start from the current plane; the first time, at the samples' median height (most candidates
   // are planted feet). Refits start from the plane found so far, so that feet planted on a box or a
@@ -116,7 +123,7 @@ void GroundPlaneEstimator::Refit() {
     offset = -heights[heights.size() / 2];
   }
   const Eigen::Matrix3d prior_term =
-      options_.prior_variance_mm2 * (Eigen::Matrix3d::Identity() - prior * prior.transpose());
+      prior_variance_mm2 * (Eigen::Matrix3d::Identity() - prior * prior.transpose());
   for (int iteration = 0; iteration < 4; ++iteration) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
@@ -139,6 +146,7 @@ void GroundPlaneEstimator::Refit() {
   const double seen_s = (last_timestamp_us_ - first_sample_us_) * 1e-6;
   if (total_samples_ >= options_.min_samples && seen_s >= options_.min_duration_s) {
     estimate_.state = GroundState::kEstimated;
+    if (!estimated_normal_.has_value()) estimated_normal_ = normal;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,6 +33,14 @@ struct GroundPlaneEstimatorOptions {
   // sqrt(12 · prior_variance) (a 2-D spread of planted feet), and the prior elsewhere, so feet
   // planted on one spot (taiji, squats) do not tilt the floor. > 0.
   double prior_variance_mm2 = 6000.0;
+  // Once "estimated", the normal is regularised towards the normal it had then, with this weight
+  // (mm², as prior_variance_mm2), instead of towards the body's up; 0: the body's up throughout.
+  // Why (`vnect run` sets 60000, cnn_tracker_options.cc): on network output the toes wander in
+  // depth along their viewing rays, and a plane refitted to more of them kept tilting (up to 8°
+  // after "estimated" on real video) although the floor does not move; with this, the tilt changes
+  // only as far as the planted toes spread over more than about sqrt(12 · weight) mm (a walk across
+  // the room), while the offset keeps following them. >= 0.
+  double estimated_prior_variance_mm2 = 0.0;
   // Samples kept (the oldest half is thinned when full); the fit runs every refit_interval frames.
   int max_samples = 4000;
   int refit_interval = 5;
@@ -78,6 +87,7 @@ class GroundPlaneEstimator {
   int64_t last_timestamp_us_ = 0;
   int frames_since_fit_ = 0;
   GroundEstimate estimate_;
+  std::optional<Eigen::Vector3d> estimated_normal_;  // The normal when it became "estimated".
 };
 
 }  // namespace vnect

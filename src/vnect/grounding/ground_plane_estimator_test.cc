@@ -1,5 +1,6 @@
 #include "vnect/grounding/ground_plane_estimator.h"
 
+#include <limits>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -100,6 +101,48 @@ TEST(GroundPlaneEstimator, FeetOnOneSpotKeepTheBodysUpAndIgnoreARaisedFoot) {
   EXPECT_NEAR(estimate.plane->HeightMm(floor.At(0, 4000)), 0.0, 10.0);
 }
 
+// Feet planted on one spot until the floor is "estimated", then toes that wander ±150 mm in depth
+// and rise 0.2 mm per mm of depth (as network toes do along their viewing rays): the normal the
+// estimator ends with, given estimated_prior_variance_mm2.
+Eigen::Vector3d NormalAfterDepthWander(const Floor& floor, double estimated_prior_variance_mm2,
+                                       Eigen::Vector3d* estimated_normal) {
+  GroundPlaneEstimatorOptions options;
+  options.estimated_prior_variance_mm2 = estimated_prior_variance_mm2;
+  GroundPlaneEstimator estimator(options);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 10.0);
+  std::uniform_real_distribution<double> depth(-150.0, 150.0);
+  const std::array<double, kNumFootPoints> still = {0, 0, 0, 0};
+  int frame = 0;
+  for (; estimator.estimate().state != GroundState::kEstimated; ++frame) {
+    if (frame > 300) return Eigen::Vector3d::Zero();  // Never estimated: the caller's checks fail.
+    Joints3D pose = StandingPose(floor.At(-150, 4000), floor.At(150, 4000), floor.up);
+    for (auto& p : pose) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    estimator.Add(pose, still, frame * kFrameUs);
+  }
+  *estimated_normal = estimator.estimate().plane->normal;
+  for (int end = frame + 300; frame < end; ++frame) {
+    const double dz = depth(rng);
+    const Eigen::Vector3d shift = dz * floor.forward + 0.2 * dz * floor.up;
+    estimator.Add(StandingPose(floor.At(-150, 4000) + shift, floor.At(150, 4000) + shift, floor.up),
+                  still, frame * kFrameUs);
+  }
+  return estimator.estimate().plane->normal;
+}
+
+TEST(GroundPlaneEstimator, AnEstimatedTiltIsHeldAgainstDepthWander) {
+  const Floor floor = PitchedFloor();
+  Eigen::Vector3d estimated;
+  // The default (`vnect fit`): the body's up prior only, and the wander tilts the floor.
+  const Eigen::Vector3d free = NormalAfterDepthWander(floor, 0.0, &estimated);
+  EXPECT_LT(AngleDeg(estimated, floor.up), 1.0);
+  EXPECT_GT(AngleDeg(free, estimated), 4.0);
+  // `vnect run`'s setting: the tilt stays where it was estimated.
+  const Eigen::Vector3d held = NormalAfterDepthWander(floor, 60000.0, &estimated);
+  EXPECT_LT(AngleDeg(estimated, floor.up), 1.0);
+  EXPECT_LT(AngleDeg(held, estimated), 1.5);
+}
+
 TEST(GroundPlaneEstimator, MovingFeetAreNoEvidence) {
   const Floor floor = PitchedFloor();
   GroundPlaneEstimator estimator({});
@@ -111,6 +154,15 @@ TEST(GroundPlaneEstimator, MovingFeetAreNoEvidence) {
   EXPECT_EQ(estimator.estimate().state, GroundState::kEstimating);
   EXPECT_FALSE(estimator.estimate().plane.has_value());
   EXPECT_LT(AngleDeg(estimator.UpPrior(), floor.up), 1e-6);
+}
+
+TEST(GroundPlaneEstimator, OptionsAreValidated) {
+  GroundPlaneEstimatorOptions options;
+  EXPECT_TRUE(options.Validate().ok());
+  options.estimated_prior_variance_mm2 = -1.0;
+  EXPECT_FALSE(options.Validate().ok());
+  options.estimated_prior_variance_mm2 = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(options.Validate().ok());
 }
 
 }  // namespace

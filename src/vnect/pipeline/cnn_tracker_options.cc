@@ -23,6 +23,10 @@ SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   options.grounding.feet_set_depth = false;
   options.grounding.anchors_on_rays = true;
   options.grounding.ray_anchor_follow_s = 0.1;
+  // The floor's tilt held to its first estimate unless the planted toes spread over more than
+  // about 0.85 m (ground_plane_estimator.h): the normal moved up to 8° after "estimated" on the
+  // shared videos, < 1° with this (docs/fitting.md, "Grounding").
+  options.grounding.estimator.estimated_prior_variance_mm2 = 60000.0;
   if (smoothing == Smoothing::kResponsive) return options;
   // Every filter is set here, also where the value equals today's tracker default: they were
   // tuned together on network output, and a re-tuning of the defaults on `vnect synth` data
