@@ -32,6 +32,9 @@ vnect_script_test(fingers_fit fingers_fit_test.sh 300
 # where blender is not installed: it is not part of scripts/setup.sh, being large).
 vnect_script_test(bvh_blender_import bvh_blender_test.sh 300
   $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
+# In Blender, `vnect run --lock-feet`'s BVH of the shared video stands on the grid.
+vnect_script_test(run_bvh_floor_blender run_bvh_floor_blender_test.sh 300
+  $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 # The live viewer page in headless Chromium draws what `vnect run --websocket` serves.
 vnect_script_test(viewer_chromium viewer_chromium_test.sh 180
   $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
