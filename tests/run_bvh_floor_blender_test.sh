@@ -2,9 +2,9 @@
 # CI test: Blender 3.4's own BVH importer takes what `vnect run --lock-feet --bvh` writes for the
 # shared video, and the lowest foot joint stands within 3 cm of Blender's grid in at least
 # MIN_ON_GRID of the frames (tools/blender/check_bvh_floor.py; three.js reads the same share,
-# src/vnect/pipeline/run_bvh_threejs_test.sh). 91.3 % on 2026-12-18: every frame after the floor
-# is known (frame 59), not the 59 unlocked frames before it, so issue 13's 95 % is not reached
-# (docs/fitting.md, "Grounding"). The same file raised by 10 cm must fail the check.
+# src/vnect/pipeline/run_bvh_threejs_test.sh): issue 13's 95 %; 96.2 % on 2026-12-18 (the 29
+# frames before the floor is known are not locked; docs/fitting.md, "Grounding"). The same file
+# raised by 10 cm must fail the check.
 # Usage: run_bvh_floor_blender_test.sh VNECT_BINARY DATA_DIR SOURCE_DIR. Skipped (exit 77) without
 # blender, a failure under CI=true (tests/script_test_lib.sh).
 set -euo pipefail
@@ -13,7 +13,7 @@ DATA=$2
 SRC=$3
 source "$(dirname "$0")/script_test_lib.sh"
 command -v blender >/dev/null || skip "blender is not installed (apt-get install blender)"
-MIN_ON_GRID=0.90
+MIN_ON_GRID=0.95
 on_grid() {  # BVH, minimum share
   blender -b --factory-startup --python-exit-code 1 -P "$SRC/tools/blender/check_bvh_floor.py" -- \
     "$1" "$2" 3 | grep '^check_bvh_floor:'

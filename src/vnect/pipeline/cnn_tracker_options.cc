@@ -25,8 +25,12 @@ SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   options.grounding.ray_anchor_follow_s = 0.1;
   // The floor's tilt held to its first estimate unless the planted toes spread over more than
   // about 0.85 m (ground_plane_estimator.h): the normal moved up to 8° after "estimated" on the
-  // shared videos, < 1° with this (docs/fitting.md, "Grounding").
+  // shared videos, < 1.4° with this (docs/fitting.md, "Grounding"). Held, it can be estimated
+  // sooner (40 samples over 1 s, `vnect fit`: 90 over 1.5 s): feet are locked from frame 29 of the
+  // shared video instead of 59, which puts its BVH's feet on the grid in 96 % of frames, not 91 %.
   options.grounding.estimator.estimated_prior_variance_mm2 = 60000.0;
+  options.grounding.estimator.min_samples = 40;
+  options.grounding.estimator.min_duration_s = 1.0;
   if (smoothing == Smoothing::kResponsive) return options;
   // Every filter is set here, also where the value equals today's tracker default: they were
   // tuned together on network output, and a re-tuning of the defaults on `vnect synth` data

@@ -3,10 +3,11 @@
 # (tools/js/check_bvh.mjs: no console error, 21 joints, one frame per video frame), and, played by
 # three.js's AnimationMixer, stands on the grid (tools/js/check_bvh_floor.mjs): the lowest foot
 # joint within 3 cm of y = 0 in at least MIN_ON_FLOOR of the frames. That share is what `vnect run`
-# achieves today with the floor estimated and feet not locked (70.2 % on 2026-12-18 with the tilt
-# held once estimated, 73.6 % when it still moved 7°; the first 59 frames before the floor is known
-# included), not issue 13's 95 % (docs/fitting.md, "Grounding": why, and what foot locking gives). The run's glTF and VRM Animation play in three.js with
-# every joint where the pose lines put it (below).
+# achieves today with the floor estimated and feet not locked (69.2 % on 2026-12-18 with the tilt
+# held once estimated, 73.6 % when it still moved 7°; the first 29 frames before the floor is known
+# included), not issue 13's 95 % (docs/fitting.md, "Grounding": why, and what foot locking gives).
+# The run's glTF and VRM Animation play in three.js with every joint where the pose lines put it
+# (below).
 # Usage: run_bvh_threejs_test.sh VNECT_BINARY DATA_DIR TOOLS_JS_DIR. Exit 77 (skipped) without
 # node or tools/js/node_modules.
 set -euo pipefail
@@ -29,8 +30,8 @@ node "$JS/check_bvh_floor.mjs" "$WORK/run.bvh" "$MIN_ON_FLOOR" 3
 node "$JS/check_gltf.mjs" "$WORK/run.glb" "$WORK/poses.jsonl" 1.0 5
 "$VNECT" avatar --out "$WORK/mannequin.vrm"
 node "$JS/check_vrma.mjs" "$WORK/mannequin.vrm" "$WORK/run.vrma" "$WORK/poses.jsonl" 5 5 limbs
-# With --lock-feet the held feet are put on the floor: 91.3 % on 2026-12-18 (every frame after the
-# floor is known; the 59 frames before it are not locked, so issue 13's 95 % is not reached).
+# With --lock-feet the held feet are put on the floor: 96.2 % on 2026-12-18 (the 29 frames before
+# the floor is known are not locked), issue 13's 95 %.
 "$VNECT" run --input "$DATA/video/single_person_white_bg.mp4" --lock-feet --bvh "$WORK/locked.bvh"
 node "$JS/check_bvh.mjs" "$WORK/locked.bvh" 21 "$frames"
-node "$JS/check_bvh_floor.mjs" "$WORK/locked.bvh" 0.90 3
+node "$JS/check_bvh_floor.mjs" "$WORK/locked.bvh" 0.95 3
