@@ -36,24 +36,38 @@ Status HandFitWeights::Validate() const {
 
 namespace {
 
-constexpr int kNumRotatedHandJoints = 15;  // The 20 hand joints less the five tips.
-constexpr int kNumParams = 3 + 3 * kNumRotatedHandJoints;
+constexpr int kNumFingers = 5;
+constexpr int kJointsPerFinger = 4;  // Three rotated joints, then the tip.
+constexpr int kWristParams = 3;
+constexpr int kFingerParams = 9;     // The three rotated joints' rotation vectors.
+constexpr int kNumParams = kWristParams + kNumFingers * kFingerParams;
 // The four finger MCPs among the 21 landmarks: their mean is the body's hand joint.
 constexpr int kMcpLandmarks[] = {5, 9, 13, 17};
 
-// The parameter slot of rotated hand joint `index` (the tips are every fourth).
-int ParamOf(int index) { return 3 + 3 * (index - index / 4); }
+// The parameter slot of rotated hand joint `index` (the tips are every fourth): finger f's
+// rotations are the kFingerParams values from 3 + 9 f.
+int ParamOf(int index) { return kWristParams + 3 * (index - index / 4); }
 
 std::string Prefix(HandSide side) { return side == HandSide::kRight ? "r_" : "l_"; }
 
-// The residual blocks, in order.
-constexpr int kDirectionResiduals = 3 * (1 + kNumHandJoints);    // Wrist → hand, every hand bone.
-constexpr int kProjectionResiduals = 2 * kNumHandJoints;
-constexpr int kLimitResiduals = 3 * kNumRotatedHandJoints;
-constexpr int kRestResiduals = 3 * kNumRotatedHandJoints;
-constexpr int kTemporalResiduals = kNumParams;
-constexpr int kNumResiduals = kDirectionResiduals + kProjectionResiduals + kLimitResiduals +
-                              kRestResiduals + kTemporalResiduals;
+// The energy is split by what each residual depends on: the wrist's block (its bone to the hand
+// joint and its temporal term) reads the wrist's rotation alone; each finger's block reads the
+// wrist's and that finger's three. Ceres' automatic derivatives then carry 12 partials through
+// a finger's forward kinematics instead of all 48: the fit takes a fraction of the time of one
+// block over every parameter, for the same energy and the same Jacobian.
+// The residuals of the wrist's block, in order:
+constexpr int kWristDirectionResiduals = 3;
+constexpr int kWristTemporalResiduals = 3;
+constexpr int kWristResiduals = kWristDirectionResiduals + kWristTemporalResiduals;
+// And of each finger's block:
+constexpr int kFingerDirectionResiduals = 3 * kJointsPerFinger;
+constexpr int kFingerProjectionResiduals = 2 * kJointsPerFinger;
+constexpr int kFingerLimitResiduals = kFingerParams;
+constexpr int kFingerRestResiduals = kFingerParams;
+constexpr int kFingerTemporalResiduals = kFingerParams;
+constexpr int kFingerResiduals = kFingerDirectionResiduals + kFingerProjectionResiduals +
+                                 kFingerLimitResiduals + kFingerRestResiduals +
+                                 kFingerTemporalResiduals;
 
 template <typename T>
 Eigen::Matrix<T, 3, 3> RotationOf(const T* omega) {
@@ -69,104 +83,131 @@ T Beyond(const T& value, double low, double high) {
   return T(0.0);
 }
 
-// The whole hand energy as one functor: every term reads the same forward kinematics, which is
-// most of the cost; the terms are the blocks of residuals listed in hand_fit.h, in that order.
-class HandCost {
- public:
-  HandCost(HandSide side, const HandBones& bones, const HandAnchor& anchor,
-           const HandLandmarks& landmarks, const PinholeCamera& camera,
-           const HandFitWeights& weights, const HandPose& start, bool temporal)
-      : bones_(bones), anchor_(anchor), camera_(camera), start_wrist_(start.wrist) {
+// What every block of one solve reads: the landmarks' bone directions and image offsets, the
+// joints' axes, the relaxed and the start pose, the terms' scales.
+struct HandTargets {
+  HandTargets(HandSide side, const HandBones& bones, const HandAnchor& anchor,
+              const HandLandmarks& landmarks, const PinholeCamera& camera,
+              const HandFitWeights& weights, const HandPose& start, bool temporal)
+      : bones(bones), anchor(anchor), camera(camera), start_wrist(start.wrist) {
     const HandPositions target = HandJointsFromLandmarks(landmarks.world_mm);
-    hand_direction_ = target.hand.normalized();
+    hand_direction = target.hand.normalized();
     for (int i = 0; i < kNumHandJoints; ++i) {
       const int parent = kHandJointParent[i];
       const Eigen::Vector3d from = parent < 0 ? target.hand : target.joints[parent];
-      direction_[i] = (target.joints[i] - from).normalized();
-      image_offset_[i] = landmarks.image_px[i + 1] - landmarks.image_px[0];
+      direction[i] = (target.joints[i] - from).normalized();
+      image_offset[i] = landmarks.image_px[i + 1] - landmarks.image_px[0];
       if (!IsRotatedHandJoint(i)) continue;
-      axes_[i] = AxesOfHandJoint(side, i);
-      relaxed_[i] = LimitsOfHandJoint(i).relaxed_flexion_rad * axes_[i].flexion;
-      start_omega_[i] = LogSO3(start.fingers[i]);
+      axes[i] = AxesOfHandJoint(side, i);
+      relaxed[i] = LimitsOfHandJoint(i).relaxed_flexion_rad * axes[i].flexion;
+      start_omega[i] = LogSO3(start.fingers[i]);
     }
-    direction_scale_ = std::sqrt(weights.direction_weight);
-    projection_scale_ = std::sqrt(weights.projection_weight);
-    limit_scale_ = std::sqrt(weights.limit_weight);
-    rest_scale_ = std::sqrt(weights.rest_weight);
-    temporal_scale_ = temporal ? std::sqrt(weights.temporal_weight) : 0.0;
+    direction_scale = std::sqrt(weights.direction_weight);
+    projection_scale = std::sqrt(weights.projection_weight);
+    limit_scale = std::sqrt(weights.limit_weight);
+    rest_scale = std::sqrt(weights.rest_weight);
+    temporal_scale = temporal ? std::sqrt(weights.temporal_weight) : 0.0;
   }
 
-  // x: the wrist's δ (θ_wrist = θ_start Exp(δ)), then each rotated hand joint's rotation vector.
+  // The wrist's global rotation for its δ (θ_wrist = θ_start Exp(δ)).
+  template <typename T>
+  Eigen::Matrix<T, 3, 3> WristGlobal(const T* delta) const {
+    return (anchor.forearm_rotation * start_wrist).cast<T>() * RotationOf<T>(delta);
+  }
+
+  HandBones bones;
+  HandAnchor anchor;
+  const PinholeCamera& camera;
+  Eigen::Matrix3d start_wrist;
+  Eigen::Vector3d hand_direction;
+  std::array<Eigen::Vector3d, kNumHandJoints> direction{};
+  std::array<Eigen::Vector2d, kNumHandJoints> image_offset{};
+  std::array<FingerAxes, kNumHandJoints> axes{};
+  std::array<Eigen::Vector3d, kNumHandJoints> relaxed{}, start_omega{};
+  double direction_scale = 0, projection_scale = 0, limit_scale = 0, rest_scale = 0,
+         temporal_scale = 0;
+};
+
+// The wrist's block: x is its δ.
+class WristCost {
+ public:
+  explicit WristCost(const HandTargets& targets) : t_(targets) {}
+
   template <typename T>
   bool operator()(const T* x, T* r) const {
     using Vec3 = Eigen::Matrix<T, 3, 1>;
+    const Vec3 to_hand = t_.WristGlobal(x) * t_.bones.hand_offset.cast<T>();
+    Eigen::Map<Vec3> direction(r), temporal(r + kWristDirectionResiduals);
+    direction = t_.direction_scale *
+                (to_hand - t_.bones.hand_offset.norm() * t_.hand_direction.cast<T>());
+    temporal = t_.temporal_scale * Eigen::Map<const Vec3>(x);
+    return true;
+  }
+
+ private:
+  const HandTargets& t_;
+};
+
+// Finger `finger`'s block: x_wrist the wrist's δ, x its three joints' rotation vectors.
+class FingerCost {
+ public:
+  FingerCost(const HandTargets& targets, int finger) : t_(targets), first_(kJointsPerFinger * finger) {}
+
+  template <typename T>
+  bool operator()(const T* x_wrist, const T* x, T* r) const {
+    using Vec3 = Eigen::Matrix<T, 3, 1>;
     using Mat3 = Eigen::Matrix<T, 3, 3>;
-    const Mat3 wrist_global =
-        (anchor_.forearm_rotation * start_wrist_).cast<T>() * RotationOf<T>(x);
-    const Vec3 wrist = anchor_.wrist_in_cam.cast<T>();
-    const Vec3 hand = wrist + wrist_global * bones_.hand_offset.cast<T>();
-    std::array<Vec3, kNumHandJoints> p;
-    std::array<Mat3, kNumHandJoints> global;
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      const int parent = kHandJointParent[i];
-      const Vec3& from = parent < 0 ? hand : p[parent];
-      const Mat3& parent_global = parent < 0 ? wrist_global : global[parent];
-      p[i] = from + parent_global * bones_.offsets[i].cast<T>();
-      if (IsRotatedHandJoint(i)) global[i] = parent_global * RotationOf<T>(x + ParamOf(i));
+    const Mat3 wrist_global = t_.WristGlobal(x_wrist);
+    const Vec3 wrist = t_.anchor.wrist_in_cam.cast<T>();
+    const Vec3 hand = wrist + wrist_global * t_.bones.hand_offset.cast<T>();
+    std::array<Vec3, kJointsPerFinger> p;
+    Mat3 global = wrist_global;
+    for (int k = 0; k < kJointsPerFinger; ++k) {
+      p[k] = (k == 0 ? hand : p[k - 1]) + global * t_.bones.offsets[first_ + k].cast<T>();
+      if (k + 1 < kJointsPerFinger) global = global * RotationOf<T>(x + 3 * k);
     }
 
     T* out = r;
     const auto put = [&out](const auto& v) {
       for (int k = 0; k < v.size(); ++k) *out++ = v[k];
     };
-    put(direction_scale_ * ((hand - wrist) - bones_.hand_offset.norm() * hand_direction_.cast<T>()));
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      const int parent = kHandJointParent[i];
-      const Vec3& from = parent < 0 ? hand : p[parent];
-      put(direction_scale_ * ((p[i] - from) - bones_.offsets[i].norm() * direction_[i].cast<T>()));
+    for (int k = 0; k < kJointsPerFinger; ++k) {
+      const int i = first_ + k;
+      put(t_.direction_scale * ((p[k] - (k == 0 ? hand : p[k - 1])) -
+                                t_.bones.offsets[i].norm() * t_.direction[i].cast<T>()));
     }
     if (wrist.z() < T(1.0)) return false;
-    const Eigen::Matrix<T, 2, 1> wrist_px = camera_.Project<T>(wrist);
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      if (p[i].z() < T(1.0)) return false;
-      put(projection_scale_ * ((camera_.Project<T>(p[i]) - wrist_px) - image_offset_[i].cast<T>()));
+    const Eigen::Matrix<T, 2, 1> wrist_px = t_.camera.Project<T>(wrist);
+    for (int k = 0; k < kJointsPerFinger; ++k) {
+      if (p[k].z() < T(1.0)) return false;
+      put(t_.projection_scale *
+          ((t_.camera.Project<T>(p[k]) - wrist_px) - t_.image_offset[first_ + k].cast<T>()));
     }
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      if (!IsRotatedHandJoint(i)) continue;
+    for (int k = 0; k + 1 < kJointsPerFinger; ++k) {
+      const int i = first_ + k;
       const FingerJointLimits& limits = LimitsOfHandJoint(i);
-      const Vec3 fst = FlexionSpreadTwist<T>(axes_[i], Eigen::Map<const Vec3>(x + ParamOf(i)));
+      const Vec3 fst = FlexionSpreadTwist<T>(t_.axes[i], Eigen::Map<const Vec3>(x + 3 * k));
       *out++ = limits.has_flexion_range
-                   ? limit_scale_ * Beyond(fst[0], limits.min_flexion_rad, limits.max_flexion_rad)
+                   ? t_.limit_scale * Beyond(fst[0], limits.min_flexion_rad, limits.max_flexion_rad)
                    : T(0.0);
       *out++ = limits.has_flexion_range
-                   ? limit_scale_ * Beyond(fst[1], -limits.max_spread_rad, limits.max_spread_rad)
+                   ? t_.limit_scale * Beyond(fst[1], -limits.max_spread_rad, limits.max_spread_rad)
                    : T(0.0);
-      *out++ = limit_scale_ * Beyond(fst[2], -limits.max_twist_rad, limits.max_twist_rad);
+      *out++ = t_.limit_scale * Beyond(fst[2], -limits.max_twist_rad, limits.max_twist_rad);
     }
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      if (!IsRotatedHandJoint(i)) continue;
-      put(rest_scale_ * (Eigen::Map<const Vec3>(x + ParamOf(i)) - relaxed_[i].cast<T>()));
+    for (int k = 0; k + 1 < kJointsPerFinger; ++k) {
+      put(t_.rest_scale * (Eigen::Map<const Vec3>(x + 3 * k) - t_.relaxed[first_ + k].cast<T>()));
     }
-    put(temporal_scale_ * Eigen::Map<const Vec3>(x));
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      if (!IsRotatedHandJoint(i)) continue;
-      put(temporal_scale_ * (Eigen::Map<const Vec3>(x + ParamOf(i)) - start_omega_[i].cast<T>()));
+    for (int k = 0; k + 1 < kJointsPerFinger; ++k) {
+      put(t_.temporal_scale *
+          (Eigen::Map<const Vec3>(x + 3 * k) - t_.start_omega[first_ + k].cast<T>()));
     }
     return true;
   }
 
  private:
-  HandBones bones_;
-  HandAnchor anchor_;
-  const PinholeCamera& camera_;
-  Eigen::Matrix3d start_wrist_;
-  Eigen::Vector3d hand_direction_;
-  std::array<Eigen::Vector3d, kNumHandJoints> direction_{};
-  std::array<Eigen::Vector2d, kNumHandJoints> image_offset_{};
-  std::array<FingerAxes, kNumHandJoints> axes_{};
-  std::array<Eigen::Vector3d, kNumHandJoints> relaxed_{}, start_omega_{};
-  double direction_scale_ = 0, projection_scale_ = 0, limit_scale_ = 0, rest_scale_ = 0,
-         temporal_scale_ = 0;
+  const HandTargets& t_;
+  int first_;  // The finger's first hand joint.
 };
 
 double SumOfSquares(const double* r, int n) {
@@ -267,17 +308,25 @@ HandPose FitHand(HandSide side, const HandBones& bones, const HandAnchor& anchor
                  const HandLandmarks& landmarks, const PinholeCamera& camera,
                  const HandFitWeights& weights, const HandPose& start, bool temporal,
                  int max_iterations, HandFitSummary* summary) {
-  auto* cost = new HandCost(side, bones, anchor, landmarks, camera, weights, start, temporal);
+  const HandTargets targets(side, bones, anchor, landmarks, camera, weights, start, temporal);
   std::array<double, kNumParams> x{};
   for (int i = 0; i < kNumHandJoints; ++i) {
     if (IsRotatedHandJoint(i)) {
       Eigen::Map<Eigen::Vector3d>(x.data() + ParamOf(i)) = LogSO3(start.fingers[i]);
     }
   }
+  const auto finger_params = [&x](int f) { return x.data() + kWristParams + kFingerParams * f; };
   ceres::Problem problem;
   problem.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<HandCost, kNumResiduals, kNumParams>(cost), nullptr,
-      x.data());
+      new ceres::AutoDiffCostFunction<WristCost, kWristResiduals, kWristParams>(
+          new WristCost(targets)),
+      nullptr, x.data());
+  for (int f = 0; f < kNumFingers; ++f) {
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<FingerCost, kFingerResiduals, kWristParams, kFingerParams>(
+            new FingerCost(targets, f)),
+        nullptr, x.data(), finger_params(f));
+  }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   options.max_num_iterations = max_iterations;
@@ -294,18 +343,34 @@ HandPose FitHand(HandSide side, const HandBones& bones, const HandAnchor& anchor
                           : Eigen::Matrix3d::Identity();
   }
   if (summary != nullptr) {
-    std::array<double, kNumResiduals> r{};
     summary->iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
     summary->termination = ceres::TerminationTypeToString(ceres_summary.termination_type);
-    if ((*cost)(x.data(), r.data())) {
+    // The terms at the solution, summed over the blocks (none when a joint is behind the camera).
+    HandFitSummary costs;
+    std::array<double, kWristResiduals> wrist_r{};
+    bool evaluated = WristCost(targets)(x.data(), wrist_r.data());
+    costs.direction_cost = SumOfSquares(wrist_r.data(), kWristDirectionResiduals);
+    costs.temporal_cost =
+        SumOfSquares(wrist_r.data() + kWristDirectionResiduals, kWristTemporalResiduals);
+    for (int f = 0; f < kNumFingers && evaluated; ++f) {
+      std::array<double, kFingerResiduals> r{};
+      evaluated = FingerCost(targets, f)(x.data(), finger_params(f), r.data());
       const double* at = r.data();
-      summary->direction_cost = SumOfSquares(at, kDirectionResiduals);
-      summary->projection_cost = SumOfSquares(at += kDirectionResiduals, kProjectionResiduals);
-      summary->limit_cost = SumOfSquares(at += kProjectionResiduals, kLimitResiduals);
-      summary->rest_cost = SumOfSquares(at += kLimitResiduals, kRestResiduals);
-      summary->temporal_cost = SumOfSquares(at += kRestResiduals, kTemporalResiduals);
-      summary->total_cost = summary->direction_cost + summary->projection_cost +
-                            summary->limit_cost + summary->rest_cost + summary->temporal_cost;
+      costs.direction_cost += SumOfSquares(at, kFingerDirectionResiduals);
+      costs.projection_cost += SumOfSquares(at += kFingerDirectionResiduals,
+                                            kFingerProjectionResiduals);
+      costs.limit_cost += SumOfSquares(at += kFingerProjectionResiduals, kFingerLimitResiduals);
+      costs.rest_cost += SumOfSquares(at += kFingerLimitResiduals, kFingerRestResiduals);
+      costs.temporal_cost += SumOfSquares(at += kFingerRestResiduals, kFingerTemporalResiduals);
+    }
+    if (evaluated) {
+      summary->direction_cost = costs.direction_cost;
+      summary->projection_cost = costs.projection_cost;
+      summary->limit_cost = costs.limit_cost;
+      summary->rest_cost = costs.rest_cost;
+      summary->temporal_cost = costs.temporal_cost;
+      summary->total_cost = costs.direction_cost + costs.projection_cost + costs.limit_cost +
+                            costs.rest_cost + costs.temporal_cost;
     }
   }
   return pose;
