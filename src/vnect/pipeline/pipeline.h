@@ -22,8 +22,8 @@ struct PipelineOptions {
   int frame_queue_capacity = 2;
   // Results that may wait for the sink (output writing); the CNN thread blocks when it is full.
   int result_queue_capacity = 2;
-  // Threads that follow people side by side (each person's network pass and back end on one;
-  // the CNN thread is one of them), 1–64. One network split over threads instead stalls at every
+  // Threads that follow people side by side (each person's network pass, each hand's and each
+  // back end on one; the CNN thread is one of them), 1–64. One network split over threads instead stalls at every
   // operator when another process is busy (XNNPACK with 2 threads measured 5–27x slower here).
   int person_workers = 1;
 

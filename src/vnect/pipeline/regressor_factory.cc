@@ -80,7 +80,9 @@ StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& 
   hands::HandModelOptions hand_models;
   hand_models.model_dir = blazepose_options.model_dir;
   hand_models.num_threads = options.num_threads;
-  VNECT_ASSIGN_OR_RETURN(auto tracker, hands::HandTracker::Create(hand_models, {}));
+  hands::HandTrackerOptions hand_options;
+  hand_options.workers = options.person_workers;
+  VNECT_ASSIGN_OR_RETURN(auto tracker, hands::HandTracker::Create(hand_models, hand_options));
   return std::unique_ptr<PoseRegressor>(
       std::make_unique<hands::HandsRegressor>(std::move(regressor), std::move(tracker)));
 }

@@ -30,7 +30,8 @@ struct RegressorFactoryOptions {
   bool hands = false;
   // People followed at once (BlazePose only: the location-map network is single-person), >= 1.
   int max_people = 1;
-  // Copies of the per-person network, one per worker that follows people side by side, >= 1.
+  // Copies of the per-person networks (and of the hand networks), one per worker that follows
+  // people (with hands: hands) side by side, >= 1.
   int person_workers = 1;
 
   Status Validate() const;

@@ -41,10 +41,11 @@ Status RunJobOptions::Validate() const {
 
 namespace {
 
-// How many people are followed side by side: one thread each, as many as there are cores.
-int PersonWorkers(int max_people) {
+// How many tasks of a frame run side by side: one thread per person (with --hands, per hand: the
+// hand path's tasks), as many as there are cores.
+int PersonWorkers(int max_people, bool hands) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::min(max_people, cores);
+  return std::min(hands ? 2 * max_people : max_people, cores);
 }
 
 }  // namespace
@@ -55,7 +56,7 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& requested)
   options.outputs.max_people = options.max_people;
   options.regressor.max_people = options.max_people;
   options.regressor.person_workers = options.pipeline.person_workers =
-      PersonWorkers(options.max_people);
+      PersonWorkers(options.max_people, options.regressor.hands);
   std::unique_ptr<RunJob> job(new RunJob());
   job->options_ = options;
   // A floor that is not a plane fails here, before the video is opened.

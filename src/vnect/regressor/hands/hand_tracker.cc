@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
+#include <set>
 
 namespace vnect::hands {
 namespace {
@@ -41,39 +41,79 @@ Status HandTrackerOptions::Validate() const {
   if (!(min_wrist_visibility >= 0.0f && min_wrist_visibility < 1.0f)) {
     return InvalidArgumentError("the wrist visibility threshold must be in [0, 1)");
   }
+  if (workers < 1) return InvalidArgumentError("the hand path needs >= 1 worker");
   return OkStatus();
 }
 
 StatusOr<std::unique_ptr<HandTracker>> HandTracker::Create(const HandModelOptions& models,
                                                            const HandTrackerOptions& options) {
   VNECT_RETURN_IF_ERROR(options.Validate());
-  VNECT_ASSIGN_OR_RETURN(auto left, HandLandmarker::Create(models));
-  VNECT_ASSIGN_OR_RETURN(auto right, HandLandmarker::Create(models));
-  return std::unique_ptr<HandTracker>(new HandTracker(std::move(left), std::move(right), options));
+  std::vector<std::unique_ptr<HandLandmarker>> copies;
+  for (int i = 0; i < options.workers; ++i) {
+    VNECT_ASSIGN_OR_RETURN(auto copy, HandLandmarker::Create(models));
+    copies.push_back(std::move(copy));
+  }
+  return std::unique_ptr<HandTracker>(new HandTracker(std::move(copies), options));
+}
+
+StatusOr<std::vector<Hands>> HandTracker::Process(const cv::Mat& bgr,
+                                                  const std::vector<Person>& people,
+                                                  ParallelRunner& runner) {
+  if (runner.workers() > static_cast<int>(models_.size())) {
+    return InternalError("the hand path holds " + std::to_string(models_.size()) +
+                         " copies of its networks for " + std::to_string(runner.workers()) +
+                         " workers");
+  }
+  std::set<int> track_ids;
+  for (const Person& person : people) {
+    if (person.body == nullptr || person.body->size() != static_cast<size_t>(kNumBodyLandmarks)) {
+      return InvalidArgumentError(
+          "the hand path needs BlazePose's 33 body landmarks, got " +
+          std::to_string(person.body == nullptr ? 0 : person.body->size()));
+    }
+    if (!track_ids.insert(person.track_id).second) {
+      return InvalidArgumentError("two people of one frame share track id " +
+                                  std::to_string(person.track_id));
+    }
+  }
+  // Every person's state and steps are found before the tasks start: each task then touches only
+  // its own hand's.
+  const int n = static_cast<int>(people.size());
+  std::vector<PreviousHands*> previous(n);
+  std::vector<HandSteps> local(n);
+  std::vector<HandSteps*> steps(n);
+  for (int i = 0; i < n; ++i) {
+    previous[i] = &previous_[people[i].track_id];
+    steps[i] = people[i].steps != nullptr ? people[i].steps : &local[i];
+    *steps[i] = HandSteps();
+  }
+  // Task 2i is person i's left hand, 2i + 1 their right.
+  std::vector<StatusOr<std::optional<HandObservation>>> sides(
+      2 * n, std::optional<HandObservation>());
+  runner.Run(2 * n, [&](int task, int worker) {
+    const int i = task / 2;
+    const bool left = task % 2 == 0;
+    sides[task] = ProcessSide(bgr, *people[i].body, left, *models_[worker],
+                              left ? previous[i]->left : previous[i]->right,
+                              left ? steps[i]->left : steps[i]->right);
+  });
+  std::vector<Hands> hands(n);
+  for (int i = 0; i < n; ++i) {
+    for (int side = 0; side < 2; ++side) {
+      StatusOr<std::optional<HandObservation>>& found = sides[2 * i + side];
+      if (!found.ok()) return found.status();
+      (side == 0 ? hands[i].left : hands[i].right) = *std::move(found);
+    }
+  }
+  return hands;
 }
 
 StatusOr<Hands> HandTracker::Process(const cv::Mat& bgr, int track_id,
                                      const std::vector<NetworkLandmark>& body, HandSteps* steps) {
-  if (body.size() != static_cast<size_t>(kNumBodyLandmarks)) {
-    return InvalidArgumentError("the hand path needs BlazePose's 33 body landmarks, got " +
-                                std::to_string(body.size()));
-  }
-  HandSteps local;
-  HandSteps& out = steps != nullptr ? *steps : local;
-  out = HandSteps();
-  PreviousHands& previous = previous_[track_id];
-  auto right_side = [&] {
-    return ProcessSide(bgr, body, false, *right_models_, previous.right, out.right);
-  };
-  std::future<StatusOr<std::optional<HandObservation>>> right;
-  if (options_.parallel_sides) right = std::async(std::launch::async, right_side);
-  StatusOr<std::optional<HandObservation>> left =
-      ProcessSide(bgr, body, true, *left_models_, previous.left, out.left);
-  StatusOr<std::optional<HandObservation>> right_result =
-      options_.parallel_sides ? right.get() : right_side();
-  if (!left.ok()) return left.status();
-  if (!right_result.ok()) return right_result.status();
-  return Hands{*std::move(left), *std::move(right_result)};
+  SequentialRunner sequential;
+  VNECT_ASSIGN_OR_RETURN(std::vector<Hands> hands,
+                         Process(bgr, {Person{track_id, &body, steps}}, sequential));
+  return hands.front();
 }
 
 StatusOr<std::optional<HandObservation>> HandTracker::ProcessSide(

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "vnect/core/hands.h"
+#include "vnect/core/parallel_runner.h"
 #include "vnect/core/status.h"
 #include "vnect/regressor/hands/hand_landmarker.h"
 #include "vnect/regressor/hands/hand_regions.h"
@@ -22,9 +23,10 @@ struct HandTrackerOptions {
   bool tracking = true;
   float min_presence = 0.5f;         // Hand flag at which a hand is found (MediaPipe: 0.5).
   float min_wrist_visibility = 0.1f;  // A hand is looked for only above this body wrist visibility.
-  // Run the right hand on a second thread while the left runs on the caller's (each side has its
-  // own copy of the networks): on two cores the hand path then takes about one hand's time.
-  bool parallel_sides = true;
+  // Copies of the two networks, one per worker of the ParallelRunner that Process() is given:
+  // every hand of a frame (two per person) is a task of its own, side by side on the workers, so
+  // on two cores a person's hands take about one hand's time. >= 1.
+  int workers = 1;
   Status Validate() const;
 };
 
@@ -54,8 +56,18 @@ class HandTracker {
   static StatusOr<std::unique_ptr<HandTracker>> Create(const HandModelOptions& models,
                                                        const HandTrackerOptions& options);
 
-  // The hands of the person `track_id`, whose BlazePose landmarks (33, image pixels) are `body`.
-  // `steps`, if given, receives what each side's path did.
+  // One person whose hands are looked for.
+  struct Person {
+    int track_id = 0;                                  // Unique among a frame's people.
+    const std::vector<NetworkLandmark>* body = nullptr;  // BlazePose's 33 landmarks, pixels.
+    HandSteps* steps = nullptr;  // If not null, receives what each side's path did.
+  };
+
+  // The hands of `people`, in their order. Each hand is one task on `runner`, whose workers must
+  // be at most HandTrackerOptions::workers.
+  StatusOr<std::vector<Hands>> Process(const cv::Mat& bgr, const std::vector<Person>& people,
+                                       ParallelRunner& runner);
+  // One person's hands, on the caller's thread.
   StatusOr<Hands> Process(const cv::Mat& bgr, int track_id,
                           const std::vector<NetworkLandmark>& body, HandSteps* steps = nullptr);
 
@@ -70,19 +82,18 @@ class HandTracker {
     PreviousHand left, right;
   };
 
-  HandTracker(std::unique_ptr<HandLandmarker> left, std::unique_ptr<HandLandmarker> right,
+  HandTracker(std::vector<std::unique_ptr<HandLandmarker>> models,
               const HandTrackerOptions& options)
-      : left_models_(std::move(left)), right_models_(std::move(right)), options_(options) {}
-  // One side's path; touches only its own arguments and the options, so both sides may run at
-  // once.
+      : models_(std::move(models)), options_(options) {}
+  // One side's path; touches only its own arguments and the options, so every hand of a frame
+  // may run at once (on a worker's own `models`).
   StatusOr<std::optional<HandObservation>> ProcessSide(const cv::Mat& bgr,
                                                        const std::vector<NetworkLandmark>& body,
                                                        bool left, HandLandmarker& models,
                                                        PreviousHand& previous,
                                                        HandStep& step) const;
 
-  std::unique_ptr<HandLandmarker> left_models_;
-  std::unique_ptr<HandLandmarker> right_models_;  // The same networks, for the second thread.
+  std::vector<std::unique_ptr<HandLandmarker>> models_;  // One copy per worker.
   HandTrackerOptions options_;
   std::map<int, PreviousHands> previous_;  // By track id.
 };

@@ -8,6 +8,7 @@
 #include <glog/logging.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "vnect/pipeline/worker_pool.h"
 #include "vnect/regressor/blazepose/blazepose_regressor.h"
 #include "vnect/regressor/hands/hand_landmarker.h"
 #include "vnect/regressor/hands/hand_tracker.h"
@@ -80,15 +81,17 @@ void BM_HandLandmarkFull(benchmark::State& state) {
 }
 
 // Both hands of one person, tracking on (the recrop network runs every frame regardless).
-// Args: threads per network, both sides at once (1) or one after the other (0).
+// Args: threads per network, workers of the pipeline's pool (2: both hands at once).
 void BM_HandPathOnePerson(benchmark::State& state) {
   HandTrackerOptions options;
-  options.parallel_sides = state.range(1) != 0;
+  options.workers = static_cast<int>(state.range(1));
   auto tracker = HandTracker::Create(Models(state.range(0)), options);
   CHECK(tracker.ok()) << tracker.status().ToString();
+  WorkerPool pool(options.workers);
+  const std::vector<HandTracker::Person> person = {{0, &Body(), nullptr}};
   for (auto _ : state) {
-    auto hands = (*tracker)->Process(Photo(), 0, Body());
-    CHECK(hands.ok() && hands->left && hands->right);
+    auto hands = (*tracker)->Process(Photo(), person, pool);
+    CHECK(hands.ok() && hands->front().left && hands->front().right);
     benchmark::DoNotOptimize(hands);
   }
 }
@@ -96,10 +99,10 @@ void BM_HandPathOnePerson(benchmark::State& state) {
 BENCHMARK(BM_HandRecrop)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandLandmarkFull)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandPathOnePerson)
-    ->Args({1, 0})
     ->Args({1, 1})
-    ->Args({2, 0})
-    ->UseRealTime()  // The right hand runs on another thread: CPU time of this one says little.
+    ->Args({1, 2})
+    ->Args({2, 1})
+    ->UseRealTime()  // One hand runs on another thread: CPU time of this one says little.
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "vnect/pipeline/worker_pool.h"
 #include "vnect/regressor/blazepose/blazepose_regressor.h"
 #include "vnect/regressor/blazepose/mediapipe_reference.h"
 #include "vnect/regressor/hands/hand_tracker.h"
@@ -234,8 +235,9 @@ TEST(HandsRegressor, AddsHandsToTheBodyRegressorsPeople) {
   EXPECT_TRUE(blank->empty());
 }
 
-// Both sides at once (the default) give exactly what one after the other gives.
-TEST(HandTracker, ParallelSidesGiveTheSameHands) {
+// Every hand a task of its own on two workers (the pipeline's WorkerPool) gives exactly what one
+// after the other gives; a runner with more workers than network copies is refused.
+TEST(HandTracker, HandsSideBySideGiveTheSameHands) {
   const cv::Mat image = cv::imread(std::string(VNECT_DATA_DIR) + "/images/sitting_street.jpg");
   ASSERT_FALSE(image.empty());
   auto body = MakeBody(/*tracking=*/false);
@@ -244,21 +246,28 @@ TEST(HandTracker, ParallelSidesGiveTheSameHands) {
   ASSERT_TRUE(people.ok() && people->size() == 1u);
   HandModelOptions models;
   models.model_dir = VNECT_MODEL_DIR;
-  HandTrackerOptions sequential;
-  sequential.parallel_sides = false;
-  auto one_by_one = HandTracker::Create(models, sequential);
-  auto parallel = MakeTracker(/*tracking=*/true);
-  ASSERT_TRUE(one_by_one.ok());
-  ASSERT_NE(parallel, nullptr);
+  HandTrackerOptions two;
+  two.workers = 2;
+  auto side_by_side = HandTracker::Create(models, two);
+  auto one_by_one = MakeTracker(/*tracking=*/true);
+  ASSERT_TRUE(side_by_side.ok()) << side_by_side.status().ToString();
+  ASSERT_NE(one_by_one, nullptr);
+  WorkerPool pool(2);
+  const std::vector<HandTracker::Person> person = {{0, &people->front().landmarks, nullptr}};
   for (int frame = 0; frame < 2; ++frame) {  // The second frame tracks from the first.
-    auto a = (*one_by_one)->Process(image, 0, people->front().landmarks);
-    auto b = parallel->Process(image, 0, people->front().landmarks);
+    auto a = one_by_one->Process(image, 0, people->front().landmarks);
+    auto b = (*side_by_side)->Process(image, person, pool);
     ASSERT_TRUE(a.ok() && b.ok());
-    ASSERT_TRUE(a->left && b->left && a->right && b->right);
-    EXPECT_EQ(a->left->landmarks_px, b->left->landmarks_px);
-    EXPECT_EQ(a->right->landmarks_px, b->right->landmarks_px);
-    EXPECT_EQ(a->right->world_landmarks_mm, b->right->world_landmarks_mm);
+    ASSERT_EQ(b->size(), 1u);
+    const Hands& hands = b->front();
+    ASSERT_TRUE(a->left && hands.left && a->right && hands.right);
+    EXPECT_EQ(a->left->landmarks_px, hands.left->landmarks_px);
+    EXPECT_EQ(a->right->landmarks_px, hands.right->landmarks_px);
+    EXPECT_EQ(a->right->world_landmarks_mm, hands.right->world_landmarks_mm);
   }
+  auto refused = one_by_one->Process(image, person, pool);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().code(), StatusCode::kInternal);
 }
 
 TEST(HandTracker, RefusesABodyWithoutBlazePosesLandmarks) {

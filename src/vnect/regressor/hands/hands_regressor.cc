@@ -18,12 +18,14 @@ StatusOr<std::vector<PersonEstimate>> HandsRegressor::ProcessWith(const cv::Mat&
   VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> people,
                          body_->ProcessWith(bgr_image, timestamp_us, runner));
   const auto start = std::chrono::steady_clock::now();
+  std::vector<HandTracker::Person> owners;  // Whose hands are looked for.
   std::vector<int> present;
-  for (PersonEstimate& person : people) {
-    VNECT_ASSIGN_OR_RETURN(person.hands,
-                           tracker_->Process(bgr_image, person.track_id, person.landmarks));
+  for (const PersonEstimate& person : people) {
+    owners.push_back({person.track_id, &person.landmarks, nullptr});
     present.push_back(person.track_id);
   }
+  VNECT_ASSIGN_OR_RETURN(std::vector<Hands> hands, tracker_->Process(bgr_image, owners, runner));
+  for (size_t i = 0; i < people.size(); ++i) people[i].hands = std::move(hands[i]);
   tracker_->KeepOnly(present);
   last_hands_us_ = std::chrono::duration_cast<std::chrono::microseconds>(
                        std::chrono::steady_clock::now() - start)

@@ -19,7 +19,8 @@ class HandsRegressor : public PoseRegressor {
 
   StatusOr<std::vector<PersonEstimate>> Process(const cv::Mat& bgr_image,
                                                 int64_t timestamp_us) override;
-  // The body regressor spreads its people over `runner` as it would alone; then the hands.
+  // The body regressor spreads its people over `runner` as it would alone; then every hand of
+  // them is a task on `runner` (the tracker must hold a copy of the networks per worker).
   StatusOr<std::vector<PersonEstimate>> ProcessWith(const cv::Mat& bgr_image, int64_t timestamp_us,
                                                     ParallelRunner& runner) override;
   void Reset() override;
