@@ -12,6 +12,7 @@
 
 #include "vnect/core/joints.h"
 #include "vnect/fitting/finger_limits.h"
+#include "vnect/fitting/near_plane_cost.h"
 #include "vnect/geometry/rotation.h"
 
 namespace vnect::fitting {
@@ -20,7 +21,7 @@ Status HandFitWeights::Validate() const {
   if (!(direction_weight > 0.0) || !std::isfinite(direction_weight)) {
     return InvalidArgumentError("hand fit direction_weight must be finite and > 0");
   }
-  for (double w : {projection_weight, limit_weight, rest_weight, temporal_weight}) {
+  for (double w : {projection_weight, limit_weight, rest_weight, temporal_weight, near_weight}) {
     if (!(w >= 0.0) || !std::isfinite(w)) {
       return InvalidArgumentError("hand fit weights must be finite and >= 0");
     }
@@ -65,9 +66,13 @@ constexpr int kFingerProjectionResiduals = 2 * kJointsPerFinger;
 constexpr int kFingerLimitResiduals = kFingerParams;
 constexpr int kFingerRestResiduals = kFingerParams;
 constexpr int kFingerTemporalResiduals = kFingerParams;
+constexpr int kFingerNearResiduals = kJointsPerFinger;
 constexpr int kFingerResiduals = kFingerDirectionResiduals + kFingerProjectionResiduals +
                                  kFingerLimitResiduals + kFingerRestResiduals +
-                                 kFingerTemporalResiduals;
+                                 kFingerTemporalResiduals + kFingerNearResiduals;
+// The 2D term projects a joint nearer than this as if it were this far: finite everywhere, and the
+// barrier pushes the joint back to kNearPlaneMm.
+constexpr double kNearestProjectedMm = 0.1 * kNearPlaneMm;
 
 template <typename T>
 Eigen::Matrix<T, 3, 3> RotationOf(const T* omega) {
@@ -107,6 +112,7 @@ struct HandTargets {
     limit_scale = std::sqrt(weights.limit_weight);
     rest_scale = std::sqrt(weights.rest_weight);
     temporal_scale = temporal ? std::sqrt(weights.temporal_weight) : 0.0;
+    near_scale = std::sqrt(weights.near_weight);
   }
 
   // The wrist's global rotation for its δ (θ_wrist = θ_start Exp(δ)).
@@ -125,7 +131,7 @@ struct HandTargets {
   std::array<FingerAxes, kNumHandJoints> axes{};
   std::array<Eigen::Vector3d, kNumHandJoints> relaxed{}, start_omega{};
   double direction_scale = 0, projection_scale = 0, limit_scale = 0, rest_scale = 0,
-         temporal_scale = 0;
+         temporal_scale = 0, near_scale = 0;
 };
 
 // The wrist's block: x is its δ.
@@ -179,9 +185,10 @@ class FingerCost {
     if (wrist.z() < T(1.0)) return false;
     const Eigen::Matrix<T, 2, 1> wrist_px = t_.camera.Project<T>(wrist);
     for (int k = 0; k < kJointsPerFinger; ++k) {
-      if (p[k].z() < T(1.0)) return false;
+      Vec3 projected = p[k];
+      if (projected.z() < T(kNearestProjectedMm)) projected.z() = T(kNearestProjectedMm);
       put(t_.projection_scale *
-          ((t_.camera.Project<T>(p[k]) - wrist_px) - t_.image_offset[first_ + k].cast<T>()));
+          ((t_.camera.Project<T>(projected) - wrist_px) - t_.image_offset[first_ + k].cast<T>()));
     }
     for (int k = 0; k + 1 < kJointsPerFinger; ++k) {
       const int i = first_ + k;
@@ -201,6 +208,9 @@ class FingerCost {
     for (int k = 0; k + 1 < kJointsPerFinger; ++k) {
       put(t_.temporal_scale *
           (Eigen::Map<const Vec3>(x + 3 * k) - t_.start_omega[first_ + k].cast<T>()));
+    }
+    for (int k = 0; k < kJointsPerFinger; ++k) {
+      *out++ = p[k].z() < T(kNearPlaneMm) ? t_.near_scale * (T(kNearPlaneMm) - p[k].z()) : T(0.0);
     }
     return true;
   }
@@ -345,7 +355,7 @@ HandPose FitHand(HandSide side, const HandBones& bones, const HandAnchor& anchor
   if (summary != nullptr) {
     summary->iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
     summary->termination = ceres::TerminationTypeToString(ceres_summary.termination_type);
-    // The terms at the solution, summed over the blocks (none when a joint is behind the camera).
+    // The terms at the solution, summed over the blocks (none when the wrist is behind the camera).
     HandFitSummary costs;
     std::array<double, kWristResiduals> wrist_r{};
     bool evaluated = WristCost(targets)(x.data(), wrist_r.data());
@@ -362,6 +372,7 @@ HandPose FitHand(HandSide side, const HandBones& bones, const HandAnchor& anchor
       costs.limit_cost += SumOfSquares(at += kFingerProjectionResiduals, kFingerLimitResiduals);
       costs.rest_cost += SumOfSquares(at += kFingerLimitResiduals, kFingerRestResiduals);
       costs.temporal_cost += SumOfSquares(at += kFingerRestResiduals, kFingerTemporalResiduals);
+      costs.near_cost += SumOfSquares(at += kFingerTemporalResiduals, kFingerNearResiduals);
     }
     if (evaluated) {
       summary->direction_cost = costs.direction_cost;
@@ -369,8 +380,9 @@ HandPose FitHand(HandSide side, const HandBones& bones, const HandAnchor& anchor
       summary->limit_cost = costs.limit_cost;
       summary->rest_cost = costs.rest_cost;
       summary->temporal_cost = costs.temporal_cost;
+      summary->near_cost = costs.near_cost;
       summary->total_cost = costs.direction_cost + costs.projection_cost + costs.limit_cost +
-                            costs.rest_cost + costs.temporal_cost;
+                            costs.rest_cost + costs.temporal_cost + costs.near_cost;
     }
   }
   return pose;

@@ -23,9 +23,14 @@ namespace vnect::fitting {
 //                                                         the skeleton's bone lengths L;
 //     + ω_proj Σ_k ‖(Π(P_k) − Π(P_wrist)) − (u_k − u_0)‖²  the 2D landmarks relative to the wrist's;
 //     + ω_limit Σ_j ‖beyond(flexion, spread, twist)‖²      finger_limits.h's ranges;
-//     + ω_rest Σ_j ‖ω_j − ω_relaxed,j‖² + ω_temporal ‖x − x_{t−1}‖².
+//     + ω_rest Σ_j ‖ω_j − ω_relaxed,j‖² + ω_temporal ‖x − x_{t−1}‖²
+//     + ω_near Σ_k max(0, z_near − z_k)²                  the body's near-plane barrier.
 // The 2D term is relative to the hand's own wrist landmark, so that where the body's fitted wrist
-// sits a few pixels off the hand network's, the fingers are not bent to make up for it.
+// sits a few pixels off the hand network's, the fingers are not bent to make up for it. The
+// barrier (near_plane_cost.h's 100 mm) is the body's: on a webcam close-up the body's wrist sits
+// at it, and the fingers, pointing at the lens, would otherwise pass it and the camera (their
+// projection then lands anywhere); the 2D term projects a joint nearer than z_near / 10 as if it
+// were there, so that a start with joints behind the camera is still solved, not given up.
 
 // The weights and solver settings of the finger fit.
 struct HandFitWeights {
@@ -41,6 +46,9 @@ struct HandFitWeights {
   double rest_weight = 30.0;
   // The pull towards the previous frame's solution (a tracked hand), mm² per rad². >= 0.
   double temporal_weight = 300.0;
+  // The near-plane barrier per hand joint, per mm² nearer than near_plane_cost.h's kNearPlaneMm
+  // (the body's weight). >= 0.
+  double near_weight = 1000.0;
   // LM iterations of a warm-started frame and of a hand's first frame (from closed form). > 0.
   int max_iterations = 6;
   int initial_iterations = 20;
@@ -115,7 +123,7 @@ struct HandFitSummary {
   int iterations = 0;
   // The weighted terms at the solution.
   double direction_cost = 0.0, projection_cost = 0.0, limit_cost = 0.0, rest_cost = 0.0,
-         temporal_cost = 0.0, total_cost = 0.0;
+         temporal_cost = 0.0, near_cost = 0.0, total_cost = 0.0;
   std::string termination;
 };
 

@@ -39,6 +39,21 @@ const std::optional<HandObservation>& HandIn(const Hands& hands, HandSide side) 
   return side == HandSide::kRight ? hands.right : hands.left;
 }
 
+// Two hands whose landmarks lie on average within this fraction of the hand's image length (wrist
+// to middle-finger MCP) of each other are one hand found twice.
+constexpr double kSameHandFraction = 0.5;
+
+bool SameHand(const HandObservation& a, const HandObservation& b) {
+  double apart_px = 0.0;
+  for (int k = 0; k < kNumHandLandmarks; ++k) {
+    apart_px += (a.landmarks_px[k] - b.landmarks_px[k]).head<2>().norm() / kNumHandLandmarks;
+  }
+  const auto length_px = [](const HandObservation& h) {
+    return (h.landmarks_px[9] - h.landmarks_px[0]).head<2>().norm();
+  };
+  return apart_px < kSameHandFraction * std::max(length_px(a), length_px(b));
+}
+
 // 0 → 0, 1 → 1 with zero slope at both ends (as the body's pose prior blends).
 double SmoothStep(double s) { return s * s * (3.0 - 2.0 * s); }
 
@@ -206,7 +221,7 @@ HandPose HandTracker::ProcessSide(HandSide side, const std::optional<HandObserva
         HandFitSummary restarted_summary;
         const HandPose restarted = from_closed_form(&restarted_summary);
         const auto data_cost = [](const HandFitSummary& s) {
-          return s.direction_cost + s.projection_cost + s.limit_cost;
+          return s.direction_cost + s.projection_cost + s.limit_cost + s.near_cost;
         };
         if (data_cost(restarted_summary) < data_cost(last_summary_)) {
           state.fitted = restarted;
@@ -252,12 +267,26 @@ void HandTracker::Apply(const Observation& observation, const JointRotations& bo
       ForwardKinematics(body_, body_rotations, root_mm, &body_global);
   JointRotations rotations = IdentityRotations(skeleton_.num_joints());
   std::copy(body_rotations.begin(), body_rotations.end(), rotations.begin());
+  // With one hand in view, MediaPipe's two hand regions (each from its own arm's landmarks) can
+  // both land on it: the copy whose own arm's fitted wrist is farther from it is not this frame's.
+  Hands hands = observation.hands;
+  if (Seen(hands.right) && Seen(hands.left) && SameHand(*hands.right, *hands.left)) {
+    const auto wrist_offset_px = [&](HandSide side) {
+      const HandObservation& hand = *HandIn(hands, side);
+      return (camera.Project<double>(body_positions[WristOf(side)]) -
+              camera.UndistortPixel(hand.landmarks_px[0].head<2>()))
+          .norm();
+    };
+    (wrist_offset_px(HandSide::kRight) <= wrist_offset_px(HandSide::kLeft) ? hands.left
+                                                                             : hands.right)
+        .reset();
+  }
   HandsTracked tracked;
   for (HandSide side : kSides) {
     const Joint wrist = WristOf(side);
     const HandAnchor anchor{body_positions[wrist], body_global[kJointParent[wrist]]};
     bool seen = false;
-    const HandPose hand = ProcessSide(side, HandIn(observation.hands, side), anchor,
+    const HandPose hand = ProcessSide(side, HandIn(hands, side), anchor,
                                       body_rotations[wrist], camera, scale, t, dt_s, &seen);
     (side == HandSide::kRight ? tracked.right : tracked.left) = seen;
     rotations[wrist] = hand.wrist;

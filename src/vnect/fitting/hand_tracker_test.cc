@@ -9,6 +9,7 @@
 
 #include "vnect/fitting/finger_limits.h"
 #include "vnect/fitting/hand_fit.h"
+#include "vnect/fitting/near_plane_cost.h"
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/fitting/test_util.h"
 #include "vnect/geometry/rotation.h"
@@ -113,6 +114,36 @@ TEST(HandFit, FingersDoNotBendBackwards) {
     const Eigen::Vector3d fst =
         FlexionSpreadTwist<double>(AxesOfHandJoint(side, i), LogSO3(fitted.fingers[i]));
     EXPECT_GT(fst[0], limits.min_flexion_rad - 2 * kDeg) << kHandJointName[i];
+  }
+}
+
+// A webcam close-up: the body's wrist 120 mm from the lens and the landmarks' fingers pointing
+// straight at it, 160-190 mm long. The solve is not given up (the start has joints behind the
+// camera) and the near-plane barrier keeps every joint about kNearPlaneMm in front of it, where
+// its projection means something.
+TEST(HandFit, KeepsTheFingersInFrontOfTheLens) {
+  const Skeleton skeleton = HandsSkeleton();
+  const HandSide side = HandSide::kRight;
+  const HandBones bones = HandBones::FromSkeleton(skeleton, side);
+  HandPose open = CurledHand(side, 0.0);
+  open.wrist.setIdentity();
+  const HandPositions rest = HandForwardKinematics(bones, HandAnchor{}, open);
+  // The forearm turned so that the open hand's middle finger points at the camera (−z).
+  const Eigen::Matrix3d at_lens =
+      Eigen::Quaterniond::FromTwoVectors(rest.joints[11], -Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+  const HandAnchor near{{0.0, 0.0, 120.0}, at_lens};
+  // What the network sees: the same hand, far enough to project, read relative to the wrist.
+  const HandLandmarks landmarks = LandmarksOf(bones, HandAnchor{{0.0, 0.0, 1000.0}, at_lens}, open);
+  ASSERT_LT(HandForwardKinematics(bones, near, open).joints[11].z(), 0.0);  // Behind the lens.
+  HandFitSummary summary;
+  const HandPose fitted = FitHand(side, bones, near, landmarks, Camera(), HandFitWeights(), open,
+                                  false, 20, &summary);
+  EXPECT_GT(summary.iterations, 0);
+  EXPECT_GT(summary.total_cost, 0.0);
+  const HandPositions p = HandForwardKinematics(bones, near, fitted);
+  for (int i = 0; i < kNumHandJoints; ++i) {
+    EXPECT_GT(p.joints[i].z(), kNearPlaneMm - 15.0) << kHandJointName[i];
   }
 }
 
@@ -242,6 +273,27 @@ TEST(SkeletonTrackerHands, FollowsTheFingersWithConstantBonesAndLeavesTheBodyAlo
   // commit that set these bounds: median 6.1 mm).
   EXPECT_LT(errors[errors.size() / 2], 8.0);
   EXPECT_LT(errors.back(), 25.0);
+}
+
+// With one hand in view, MediaPipe's two hand regions can both land on it (the shared webcam
+// close-up: a raised right thumb, the left arm out of view, found as both hands): the copy whose
+// own arm's wrist is farther from it is not fitted, even where the wrist-offset check lets both
+// through (a close-up's hand is many hand lengths of nothing; here: any offset is accepted).
+TEST(SkeletonTrackerHands, OneHandFoundAsBothIsFittedOnlyAsTheNearerArmsHand) {
+  SkeletonTrackerOptions options = HandsOn();
+  options.hands.max_wrist_offset = 1e6;
+  auto tracker = SkeletonTracker::Create(options).value();
+  Person person;
+  std::mt19937 rng(3);
+  for (int frame = 0; frame < 10; ++frame) {
+    Observation o = person.At(frame, true, rng);
+    o.hands.left = o.hands.right;
+    auto pose = tracker->Process(o);
+    ASSERT_TRUE(pose.ok()) << pose.status().ToString();
+    ASSERT_TRUE(pose->hands_tracked.has_value());
+    EXPECT_TRUE(pose->hands_tracked->right) << frame;
+    EXPECT_FALSE(pose->hands_tracked->left) << frame;
+  }
 }
 
 }  // namespace
