@@ -164,6 +164,12 @@ void DrawPlantedFeet(cv::Mat& image, const SkeletonPose& pose, const PinholeCame
   }
 }
 
+// A hand that is not seen is drawn only where all of it is at least this far in front of the
+// camera: the fit's near plane (fitting/near_plane_cost.h), which holds the fitted fingers but not
+// the relaxed hand of an arm out of view, whose wrist the body's fit may leave at the lens on a
+// webcam close-up; there a millimetre is tens of pixels and the hand sprawls across the frame.
+constexpr double kNearestUnseenHandMm = 100.0;
+
 // The fitted fingers (SkeletonPose::extra_*, ids of skeleton/hand_topology.h) projected: each
 // finger's chain, and the palm as MediaPipe draws it (the wrist to the thumb's base, to the index
 // and little finger's knuckles, and the knuckles joined). A hand that is not seen (relaxed) grey.
@@ -182,6 +188,11 @@ void DrawFittedHands(cv::Mat& image, const SkeletonPose& pose, const PinholeCame
     const auto joint = [&](int i) -> const Eigen::Vector3d& {
       return i < 0 ? wrist : pose.extra_joints_3d_global_mm[HandJointId(side, i) - kNumJoints];
     };
+    if (!seen) {
+      bool near_lens = false;
+      for (int i = 0; i < kNumHandJoints; ++i) near_lens |= joint(i).z() < kNearestUnseenHandMm;
+      if (near_lens) continue;
+    }
     const auto bone = [&](int a, int b) {
       const Eigen::Vector3d &pa = joint(a), &pb = joint(b);
       if (pa.z() <= 1.0 || pb.z() <= 1.0) return;

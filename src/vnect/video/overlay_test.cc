@@ -222,6 +222,47 @@ TEST(DrawOverlay, DrawsTheFittedFingersInTheirSidesColourOrGreyWhenNotSeen) {
   EXPECT_NEAR(left[1], left[2], 10);
 }
 
+// A hand not seen whose relaxed pose reaches within 100 mm of the lens (the wrist of an arm out of
+// view, left there by the body's fit on a webcam close-up) is not drawn: it would sprawl across
+// the frame. A seen hand there still is.
+TEST(DrawOverlay, LeavesOutAnUnseenHandAtTheLens) {
+  const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, 640, 480).value();
+  SkeletonPose pose;
+  pose.state = TrackingState::kTracked;
+  pose.root_mm = Eigen::Vector3d(0, 0, 400);
+  pose.joints_3d_global_mm.fill(Eigen::Vector3d(0, 0, 400));
+  pose.joints_3d_global_mm[kRightWrist] = Eigen::Vector3d(-40, 0, 150);
+  pose.joints_3d_global_mm[kLeftWrist] = Eigen::Vector3d(40, 0, 150);
+  // Each hand's joints from its wrist towards the lens, down to 70 mm from it.
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    const double out = side == HandSide::kRight ? -1.0 : 1.0;
+    const Eigen::Vector3d& wrist =
+        pose.joints_3d_global_mm[side == HandSide::kRight ? kRightWrist : kLeftWrist];
+    for (int i = 0; i < kNumHandJoints; ++i) {
+      pose.extra_joints_3d_global_mm.push_back(
+          wrist + Eigen::Vector3d(out * 5.0 * (i / 4), 3.0 * (i % 4), -20.0 * (1 + i % 4)));
+    }
+  }
+  OverlayOptions options;
+  options.inset_fraction = 0.0;
+  const cv::Mat black(480, 640, CV_8UC3, cv::Scalar::all(0));
+  const auto hand_pixels = [&](bool seen) {
+    pose.hands_tracked = HandsTracked{.left = seen, .right = seen};
+    const cv::Mat drawn = DrawOverlay(black, pose, &camera, options);
+    const cv::Mat body_only = [&] {
+      SkeletonPose without = pose;
+      without.hands_tracked.reset();
+      return DrawOverlay(black, without, &camera, options);
+    }();
+    cv::Mat difference;
+    cv::absdiff(drawn, body_only, difference);
+    cv::cvtColor(difference, difference, cv::COLOR_BGR2GRAY);
+    return cv::countNonZero(difference);
+  };
+  EXPECT_GT(hand_pixels(/*seen=*/true), 100);
+  EXPECT_EQ(hand_pixels(/*seen=*/false), 0);
+}
+
 TEST(OverlayOptions, Validates) {
   EXPECT_FALSE((OverlayOptions{.floor_grid_spacing_mm = 0.0}).Validate().ok());
   EXPECT_FALSE((OverlayOptions{.floor_grid_extent_mm = -1.0}).Validate().ok());
