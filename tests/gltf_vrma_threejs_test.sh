@@ -45,6 +45,10 @@ expect_failure "--gltf: cannot create output file '/no/such/dir/walk.glb.tmp'" \
   "$VNECT" fit --observations "$WORK/walk.obs.jsonl" --out "$WORK/out/poses.jsonl" --gltf /no/such/dir/walk.glb
 expect_failure "--vrma: cannot create output file '/no/such/dir/walk.vrma.tmp'" \
   "$VNECT" fit --observations "$WORK/walk.obs.jsonl" --out "$WORK/out/poses.jsonl" --vrma /no/such/dir/walk.vrma
+expect_failure "--out: cannot create output file '/no/such/dir/poses.jsonl.tmp'" \
+  "$VNECT" fit --observations "$WORK/walk.obs.jsonl" --out /no/such/dir/poses.jsonl --gltf "$WORK/out/walk.glb"
+expect_failure "--bvh: cannot create output file '/no/such/dir/walk.bvh.tmp'" \
+  "$VNECT" fit --observations "$WORK/walk.obs.jsonl" --out "$WORK/out/poses.jsonl" --bvh /no/such/dir/walk.bvh
 mkdir -p "$WORK/folder"
 expect_failure "--gltf: cannot write output file '$WORK/folder': it is a folder" \
   "$VNECT" fit --observations "$WORK/walk.obs.jsonl" --out "$WORK/out/poses.jsonl" --gltf "$WORK/folder"

@@ -153,7 +153,15 @@ int RunFit(int argc, char** argv) {
   const bool fit_hands =
       !raw && std::any_of(observations->begin(), observations->end(),
                           [](const Observation& o) { return o.hands.left || o.hands.right; });
-  // The animation files open before the fit, so a path that cannot be written fails first.
+  // Every output opens before the fit, so a path that cannot be written fails before any work.
+  auto out = AtomicOutputFile::Open(out_path);
+  if (!out.ok()) return Fail(out.status().WithContext("--out"));
+  std::optional<AtomicOutputFile> bvh;
+  if (!bvh_path.empty()) {
+    auto opened = AtomicOutputFile::Open(bvh_path);
+    if (!opened.ok()) return Fail(opened.status().WithContext("--bvh"));
+    bvh.emplace(*std::move(opened));
+  }
   std::vector<std::unique_ptr<AnimationFile>> animation_files;
   for (const auto& [path, format] : {std::pair{gltf_path, AnimationFormat::kGltf},
                                      std::pair{vrma_path, AnimationFormat::kVrma}}) {
@@ -196,18 +204,12 @@ int RunFit(int argc, char** argv) {
     skeleton = (*tracker)->skeleton();
   }
 
-  auto out = AtomicOutputFile::Open(out_path);
-  if (!out.ok()) return Fail(out.status());
   PoseLineOptions line_options;
   line_options.rotations = !raw;
   line_options.fit = !raw;
   for (const SkeletonPose& pose : poses) WritePoseLine(pose, out->stream(), line_options);
 
-  std::optional<AtomicOutputFile> bvh;
-  if (!bvh_path.empty()) {
-    auto opened = AtomicOutputFile::Open(bvh_path);
-    if (!opened.ok()) return Fail(opened.status());
-    bvh.emplace(*std::move(opened));
+  if (bvh.has_value()) {
     BvhWriterOptions bvh_options;
     bvh_options.frame_time_s = MedianFrameTimeS(*observations);
     bvh_options.floor_frame = bvh_frame == "world";
