@@ -188,10 +188,10 @@ INSTANTIATE_TEST_SUITE_P(FewClips, Grounding, ::testing::ValuesIn(GroundingCases
 // for most of their frames (CMU 01_01 and 002_05, the Bandai dance): global MPJPE and root depth
 // <= 0.8 x raw, accel. <= raw / 3, PCK >= raw, constant bones and FS <= 25 mm/frame on each; the
 // toes (> 3 cm in the floor in <= 1 % of frames) and airborne contacts (none while the true foot
-// is > 10 cm up) where they hold today. What does not hold is printed, and docs/fitting.md
-// ("Grounding") says why: 01_01's toes are in the floor in the frames before the floor is
-// estimated (1.0 %); the dance clip's first floor, tilted ~7° towards the camera, lets feet
-// 15-30 cm up count as planted; 01_01's 4 airborne flags are ankles just above 10 cm.
+// is > 10 cm up) where they hold today (airborne contacts on 002_05 only). What does not hold is
+// printed, and docs/fitting.md ("Grounding") says why: the dance clip's first floor, tilted ~7°
+// towards the camera, lets feet 20-30 cm up count as planted; 01_01's 4 airborne flags are ankles
+// just above 10 cm.
 struct FootCase {
   std::string clip;  // Under VNECT_DATA_DIR/bvh.
   bool toes_hold;
@@ -229,7 +229,7 @@ TEST_P(FeetAtDefaultNoise, MeetsIssue13FootThresholds) {
 
 INSTANTIATE_TEST_SUITE_P(
     LongClips, FeetAtDefaultNoise,
-    ::testing::Values(FootCase{"cmu/01_01.bvh", false, false},
+    ::testing::Values(FootCase{"cmu/01_01.bvh", true, false},
                       FootCase{"more/bandai_namco/dataset-1_dance-short_normal_001.bvh", true, false},
                       FootCase{"more/cmu_iclone_ccrig/002_05.bvh", true, true}),
     [](const ::testing::TestParamInfo<FootCase>& info) {

@@ -40,7 +40,9 @@ Status GroundingOptions::Validate() const {
   if (!(release_distance_mm > 0.0)) {
     return InvalidArgumentError("grounding release_distance_mm must be > 0");
   }
-  if (!(release_decay_s > 0.0)) return InvalidArgumentError("grounding release_decay_s must be > 0");
+  if (!(release_decay_s > 0.0) || !(release_lift_decay_s > 0.0)) {
+    return InvalidArgumentError("grounding release_decay_s and release_lift_decay_s must be > 0");
+  }
   if (!(root_correction_decay_s > 0.0)) {
     return InvalidArgumentError("grounding root_correction_decay_s must be > 0");
   }
@@ -178,8 +180,17 @@ void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor
         lock.releasing = lock.release_s < 3.0 * options_.release_decay_s;
       }
       if (lock.releasing) {
-        target.anchors_mm[i] =
-            point + std::exp(-lock.release_s / options_.release_decay_s) * lock.release_offset;
+        const double lift_mm = lock.release_offset.dot(floor.normal);
+        Eigen::Vector3d glide =
+            point +
+            std::exp(-lock.release_s / options_.release_decay_s) *
+                (lock.release_offset - lift_mm * floor.normal) +
+            std::exp(-lock.release_s / options_.release_lift_decay_s) * lift_mm * floor.normal;
+        // Not into the floor: the filtered foot it glides to may be in it, and E_lock (as heavy
+        // as E_floor) would then hold the point halfway down.
+        const double below = target.min_height_mm[i] - floor.HeightMm(glide);
+        if (below > 0.0) glide += below * floor.normal;
+        target.anchors_mm[i] = glide;
         target.lock_blend[i] = 1.0;
       }
       continue;

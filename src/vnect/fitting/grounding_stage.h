@@ -63,9 +63,14 @@ struct GroundingOptions {
   // with this time constant, so that lifting the last foot (a jump, a step) does not pop, s; > 0.
   double root_correction_decay_s = 0.1;
   // A released foot point is not let go at once: its lock target moves from where it was held to
-  // the filtered foot with this time constant (and ends after three of them), so the foot does
-  // not jump by the anchor's offset in one frame, s; > 0.
-  double release_decay_s = 0.03;
+  // the filtered foot, along the floor with release_decay_s (and ends after three of them), along
+  // the floor's normal with release_lift_decay_s, so the foot does not jump by the anchor's offset
+  // in one frame, s; > 0. With 0.03 s along the floor too (about one frame at 30 fps) a release
+  // still jumped: on `vnect synth` data the frames where the truth stays planted but the lock ends
+  // moved the foot 82-96 mm (a tenth to a sixth of all foot skating), 38-45 mm with 0.1 s. Lifting
+  // is quick: a foot that leaves the floor (a jump) follows the person up at once.
+  double release_decay_s = 0.1;
+  double release_lift_decay_s = 0.03;
   // E_floor's wall for an ankle, as a fraction of its standing height above the toes (an ankle
   // comes down to the floor only with the foot rolled onto its side); toes: 0. [0, 1].
   double ankle_floor_fraction = 0.5;

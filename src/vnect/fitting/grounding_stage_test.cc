@@ -86,6 +86,28 @@ TEST_F(GroundingStageTest, AJumpIsNotHeld) {
   }
 }
 
+TEST_F(GroundingStageTest, AReleasedFootGlidesOverTheFloorNotThroughIt) {
+  GroundingOptions options;
+  options.given_floor = floor_;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  bool released = false;
+  for (int frame = 0; frame < 50; ++frame) {
+    // Planted for 1 s, then the filtered pose slides sideways at 1.8 m/s (faster than a contact
+    // lasts) and sinks 50 mm into the floor: the held feet are let go, gliding to the filtered
+    // ones, which are in the floor.
+    const int t = std::max(0, frame - 30);
+    const Eigen::Vector3d root = kRoot + Eigen::Vector3d(60.0 * t, std::min(50.0, 10.0 * t), 0.0);
+    const GroundedPose pose = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+    if (frame == 29) ASSERT_TRUE(pose.contacts[1]);
+    released = released || (frame > 30 && !pose.contacts[1]);
+    if (released) {
+      EXPECT_GT(floor_.HeightMm(pose.joints_3d_global_mm[kRightToe]), -5.0) << frame;
+      EXPECT_GT(floor_.HeightMm(pose.joints_3d_global_mm[kLeftToe]), -5.0) << frame;
+    }
+  }
+  EXPECT_TRUE(released);
+}
+
 TEST_F(GroundingStageTest, KeepsFeetOutOfTheFloor) {
   GroundingOptions options;
   options.given_floor = floor_;
