@@ -67,8 +67,9 @@ struct GroundingOptions {
   // the floor's normal with release_lift_decay_s, so the foot does not jump by the anchor's offset
   // in one frame, s; > 0. With 0.03 s along the floor too (about one frame at 30 fps) a release
   // still jumped: on `vnect synth` data the frames where the truth stays planted but the lock ends
-  // moved the foot 82-96 mm (a tenth to a sixth of all foot skating), 38-45 mm with 0.1 s. Lifting
-  // is quick: a foot that leaves the floor (a jump) follows the person up at once.
+  // moved the foot 82-105 mm (a tenth to a sixth of all foot skating); 51-62 mm now. Lifting is
+  // quick: a foot that leaves the floor (a jump) follows the person up at once (0.1 s along the
+  // normal too left a jumping foot 85 mm behind).
   double release_decay_s = 0.1;
   double release_lift_decay_s = 0.03;
   // E_floor's wall for an ankle, as a fraction of its standing height above the toes (an ankle
