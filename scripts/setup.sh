@@ -25,7 +25,7 @@ DEBIAN_PACKAGES=(
   liblo-dev liblo-tools libwebsocketpp-dev libasio-dev libboost-dev
   python3-onnx python3-numpy python3-protobuf protobuf-compiler libprotobuf-dev
   opencv-doc ffmpeg
-  chromium xvfb x11-utils blender
+  chromium xvfb xauth x11-utils blender
   curl ca-certificates xz-utils
 )
 
