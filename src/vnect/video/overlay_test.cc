@@ -1,6 +1,7 @@
 #include "vnect/video/overlay.h"
 
 #include <cstdio>
+#include <functional>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -174,24 +175,35 @@ TEST(DrawOverlay, DrawsTheFloorGridWhereTheFloorProjectsAndRingsPlantedFeet) {
   EXPECT_EQ(PixelsOfColourNear(without_floor, r_toe, 8, kPlantedFootColour), 0);
 }
 
+// A tracked pose whose body joints all sit at `root`, but for the wrists, each hand's 20 joints at
+// `offset(i)` from its wrist, with x mirrored for the right hand (towards the image's left).
+SkeletonPose PoseWithHands(const Eigen::Vector3d& root, const Eigen::Vector3d& left_wrist,
+                           const std::function<Eigen::Vector3d(int)>& offset) {
+  SkeletonPose pose;
+  pose.state = TrackingState::kTracked;
+  pose.root_mm = root;
+  pose.joints_3d_global_mm.fill(root);
+  pose.joints_3d_global_mm[kLeftWrist] = left_wrist;
+  pose.joints_3d_global_mm[kRightWrist] = Eigen::Vector3d(-left_wrist.x(), left_wrist.y(), left_wrist.z());
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    const double out = side == HandSide::kRight ? -1.0 : 1.0;
+    const Eigen::Vector3d& wrist =
+        pose.joints_3d_global_mm[side == HandSide::kRight ? kRightWrist : kLeftWrist];
+    for (int i = 0; i < kNumHandJoints; ++i) {
+      const Eigen::Vector3d d = offset(i);
+      pose.extra_joints_3d_global_mm.push_back(wrist + Eigen::Vector3d(out * d.x(), d.y(), d.z()));
+    }
+  }
+  return pose;
+}
+
 // Fitted fingers: each hand's bones in its side's colour when seen, grey when not (relaxed).
 TEST(DrawOverlay, DrawsTheFittedFingersInTheirSidesColourOrGreyWhenNotSeen) {
   const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, 640, 480).value();
-  SkeletonPose pose;
-  pose.state = TrackingState::kTracked;
-  pose.root_mm = Eigen::Vector3d(0, 0, 1000);
-  pose.joints_3d_global_mm.fill(Eigen::Vector3d(0, 0, 1000));
-  pose.joints_3d_global_mm[kRightWrist] = Eigen::Vector3d(-200, 0, 1000);
-  pose.joints_3d_global_mm[kLeftWrist] = Eigen::Vector3d(200, 0, 1000);
-  // Each hand's 20 joints straight out from the wrist, 5 mm apart, one finger above the other.
-  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
-    const double out = side == HandSide::kRight ? -1.0 : 1.0;
-    const Eigen::Vector3d& wrist = pose.joints_3d_global_mm[side == HandSide::kRight ? kRightWrist : kLeftWrist];
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      pose.extra_joints_3d_global_mm.push_back(
-          wrist + Eigen::Vector3d(out * (30.0 + 20.0 * (i % 4)), 15.0 * (i / 4 - 2), 0.0));
-    }
-  }
+  // Each hand's 20 joints straight out from the wrist, 20 mm apart, one finger above the other.
+  SkeletonPose pose = PoseWithHands(Eigen::Vector3d(0, 0, 1000), Eigen::Vector3d(200, 0, 1000), [](int i) {
+    return Eigen::Vector3d(30.0 + 20.0 * (i % 4), 15.0 * (i / 4 - 2), 0.0);
+  });
   pose.hands_tracked = HandsTracked{.left = false, .right = true};
   OverlayOptions options;
   options.inset_fraction = 0.0;
@@ -227,22 +239,10 @@ TEST(DrawOverlay, DrawsTheFittedFingersInTheirSidesColourOrGreyWhenNotSeen) {
 // the frame. A seen hand there still is.
 TEST(DrawOverlay, LeavesOutAnUnseenHandAtTheLens) {
   const PinholeCamera camera = PinholeCamera::FromVerticalFov(54.0, 640, 480).value();
-  SkeletonPose pose;
-  pose.state = TrackingState::kTracked;
-  pose.root_mm = Eigen::Vector3d(0, 0, 400);
-  pose.joints_3d_global_mm.fill(Eigen::Vector3d(0, 0, 400));
-  pose.joints_3d_global_mm[kRightWrist] = Eigen::Vector3d(-40, 0, 150);
-  pose.joints_3d_global_mm[kLeftWrist] = Eigen::Vector3d(40, 0, 150);
   // Each hand's joints from its wrist towards the lens, down to 70 mm from it.
-  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
-    const double out = side == HandSide::kRight ? -1.0 : 1.0;
-    const Eigen::Vector3d& wrist =
-        pose.joints_3d_global_mm[side == HandSide::kRight ? kRightWrist : kLeftWrist];
-    for (int i = 0; i < kNumHandJoints; ++i) {
-      pose.extra_joints_3d_global_mm.push_back(
-          wrist + Eigen::Vector3d(out * 5.0 * (i / 4), 3.0 * (i % 4), -20.0 * (1 + i % 4)));
-    }
-  }
+  SkeletonPose pose = PoseWithHands(Eigen::Vector3d(0, 0, 400), Eigen::Vector3d(40, 0, 150), [](int i) {
+    return Eigen::Vector3d(5.0 * (i / 4), 3.0 * (i % 4), -20.0 * (1 + i % 4));
+  });
   OverlayOptions options;
   options.inset_fraction = 0.0;
   const cv::Mat black(480, 640, CV_8UC3, cv::Scalar::all(0));
