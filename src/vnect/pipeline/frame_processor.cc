@@ -47,6 +47,11 @@ Status FrameProcessor::Process(FrameResult& result) {
 }
 
 Status FrameProcessor::Process(FrameResult& result, ParallelRunner& runner) {
+  VNECT_RETURN_IF_ERROR(Estimate(result, runner));
+  return Fit(result, runner);
+}
+
+Status FrameProcessor::Estimate(FrameResult& result, ParallelRunner& runner) {
   const Frame& frame = result.frame;
   Stopwatch watch;
   VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> estimates,
@@ -57,7 +62,6 @@ Status FrameProcessor::Process(FrameResult& result, ParallelRunner& runner) {
   result.times.hands_us = hands_us.value_or(0);
   result.people.clear();
   result.people.reserve(estimates.size());
-  std::vector<Track*> tracks;
   for (PersonEstimate& estimate : estimates) {
     const int id = estimate.track_id;
     if (std::any_of(result.people.begin(), result.people.end(),
@@ -65,16 +69,27 @@ Status FrameProcessor::Process(FrameResult& result, ParallelRunner& runner) {
       return InternalError(regressor_->name() + " gave track id " + std::to_string(id) +
                            " to two people in one frame");
     }
-    VNECT_ASSIGN_OR_RETURN(tracks.emplace_back(), TrackFor(id, estimate.new_person));
     PersonResult& person = result.people.emplace_back();
     person.track_id = id;
     person.estimate = std::move(estimate);
+  }
+  return OkStatus();
+}
+
+Status FrameProcessor::Fit(FrameResult& result, ParallelRunner& runner) {
+  std::vector<Track*> tracks;
+  tracks.reserve(result.people.size());
+  for (const PersonResult& person : result.people) {
+    VNECT_ASSIGN_OR_RETURN(tracks.emplace_back(),
+                           TrackFor(person.track_id, person.estimate.new_person));
   }
   // Each person's back end touches only their track and result: side by side.
   const int n = static_cast<int>(tracks.size());
   std::vector<Status> fits(n);
   std::vector<int64_t> fit_us(n, 0);
-  runner.Run(n, [&](int i, int) { fits[i] = Fit(frame, *tracks[i], result.people[i], fit_us[i]); });
+  runner.Run(n, [&](int i, int) {
+    fits[i] = FitPerson(result.frame, *tracks[i], result.people[i], fit_us[i]);
+  });
   result.times.back_end_us = 0;
   for (int i = 0; i < n; ++i) {
     VNECT_RETURN_IF_ERROR(fits[i]);
@@ -101,8 +116,8 @@ StatusOr<FrameProcessor::Track*> FrameProcessor::TrackFor(int id, bool new_perso
   return &made;
 }
 
-Status FrameProcessor::Fit(const Frame& frame, Track& track, PersonResult& person,
-                           int64_t& back_end_us) {
+Status FrameProcessor::FitPerson(const Frame& frame, Track& track, PersonResult& person,
+                                 int64_t& back_end_us) {
   const PersonEstimate& estimate = person.estimate;
   Observation observation;
   observation.frame = frame.index;

@@ -32,16 +32,26 @@ class FrameProcessor {
 
   // Fills `result` from `result.frame`: the people in view with their poses and skeletons, the
   // new person's skeleton, the camera, and the regressor's and back ends' times. A regressor that
-  // gives one track id twice in a frame is an internal error.
+  // gives one track id twice in a frame is an internal error. Estimate, then Fit.
   Status Process(FrameResult& result);
   // The same, with the people's work spread over `runner`'s workers.
   Status Process(FrameResult& result, ParallelRunner& runner);
 
+  // The two halves of Process, which touch disjoint state (the regressor; the tracks and their
+  // back ends), so that a pipeline may run the networks of one frame while the back ends fit the
+  // one before, each half on its own thread, frames in order in each. Estimate fills the people's
+  // track ids and estimates and the regressor's and hands' times.
+  Status Estimate(FrameResult& result, ParallelRunner& runner);
+  // Fits the people Estimate found: their poses and skeletons, the new person's skeleton, the
+  // camera, the back ends' time, and the losses.
+  Status Fit(FrameResult& result, ParallelRunner& runner);
+
   // Forgets everyone: the regressor searches the whole image again and every track and its back
-  // end are dropped, so whoever is found next starts afresh with the default skeleton.
+  // end are dropped, so whoever is found next starts afresh with the default skeleton. Not while
+  // either half runs.
   void Reset();
 
-  // Times a person with a skeleton was lost, since Create.
+  // Times a person with a skeleton was lost, since Create; Fit's state.
   int64_t losses() const { return losses_; }
   const PoseRegressor& regressor() const { return *regressor_; }
 
@@ -58,7 +68,8 @@ class FrameProcessor {
   // The track of `id`, made (with a new back end) if it is new or names a new person.
   StatusOr<Track*> TrackFor(int id, bool new_person);
   // Runs the person's back end on their estimate; sets `back_end_us` to its time.
-  static Status Fit(const Frame& frame, Track& track, PersonResult& person, int64_t& back_end_us);
+  static Status FitPerson(const Frame& frame, Track& track, PersonResult& person,
+                          int64_t& back_end_us);
   // Loses every tracking track that is not among `people`.
   void LoseAbsent(const std::vector<PersonResult>& people);
 

@@ -16,15 +16,9 @@
 namespace vnect {
 namespace {
 
-// A decoded frame on its way to the CNN thread, with when its decoding started.
-struct DecodedFrame {
-  Frame frame;
-  int64_t decode_us = 0;
-  std::chrono::steady_clock::time_point decode_start;
-};
-
-// A processed frame on its way to the sink, with the processor's loss count after it.
-struct ProcessedFrame {
+// A frame on its way from the decoder through the CNN and back-end threads to the sink, with when
+// its decoding started and, once fitted, the processor's loss count after it.
+struct FrameInFlight {
   FrameResult result;
   std::chrono::steady_clock::time_point decode_start;
   int64_t losses = 0;
@@ -88,11 +82,17 @@ Status PipelineOptions::Validate() const {
   if (frame_queue_capacity < 1 || frame_queue_capacity > 64) {
     return InvalidArgumentError("frame_queue_capacity must be in [1, 64]");
   }
+  if (estimate_queue_capacity < 1 || estimate_queue_capacity > 64) {
+    return InvalidArgumentError("estimate_queue_capacity must be in [1, 64]");
+  }
   if (result_queue_capacity < 1 || result_queue_capacity > 64) {
     return InvalidArgumentError("result_queue_capacity must be in [1, 64]");
   }
   if (person_workers < 1 || person_workers > 64) {
     return InvalidArgumentError("person_workers must be in [1, 64]");
+  }
+  if (back_end_workers < 1 || back_end_workers > 64) {
+    return InvalidArgumentError("back_end_workers must be in [1, 64]");
   }
   return OkStatus();
 }
@@ -131,8 +131,9 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
                      PipelineSummary* summary) {
   CHECK(summary != nullptr);
   *summary = PipelineSummary();
-  BoundedQueue<DecodedFrame> frames(options_.frame_queue_capacity);
-  BoundedQueue<ProcessedFrame> results(options_.result_queue_capacity);
+  BoundedQueue<FrameInFlight> frames(options_.frame_queue_capacity);
+  BoundedQueue<FrameInFlight> estimated(options_.estimate_queue_capacity);
+  BoundedQueue<FrameInFlight> results(options_.result_queue_capacity);
   FirstError error;
   dropped_frames_.store(0);
   const bool live = source.live();
@@ -141,7 +142,7 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
 
   std::thread decoder([&] {
     while (!stop_requested_.load()) {
-      DecodedFrame item;
+      FrameInFlight item;
       item.decode_start = std::chrono::steady_clock::now();
       std::optional<Frame> decoded;
       Status status = CatchExceptions("decoding", [&]() -> Status {
@@ -153,8 +154,8 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
         break;
       }
       if (!decoded.has_value()) break;
-      item.frame = std::move(*decoded);
-      item.decode_us = MicrosSince(item.decode_start);
+      item.result.frame = std::move(*decoded);
+      item.result.times.decode_us = MicrosSince(item.decode_start);
       if (live) {
         int discarded = frames.PushDroppingOldest(std::move(item));
         if (discarded < 0) break;
@@ -166,33 +167,45 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
     frames.Close();
   });
 
-  std::thread processor([&] {
-    while (std::optional<DecodedFrame> item = frames.Pop()) {
-      ProcessedFrame processed;
-      processed.decode_start = item->decode_start;
-      processed.result.frame = std::move(item->frame);
-      processed.result.times.decode_us = item->decode_us;
-      const std::string where = "frame " + std::to_string(processed.result.frame.index);
-      Status status = CatchExceptions("processing " + where, [&] {
-        return processor_->Process(processed.result, person_workers);
-      });
+  // Each processing thread hands frames on in the order it took them; on an error it closes the
+  // queue it reads (so the thread before it stops) and the one it writes (so the one after it
+  // finishes the frames already handed on).
+  auto process_stage = [&](BoundedQueue<FrameInFlight>& in, BoundedQueue<FrameInFlight>& out,
+                           const char* what, const auto& stage) {
+    while (std::optional<FrameInFlight> item = in.Pop()) {
+      const std::string where = "frame " + std::to_string(item->result.frame.index);
+      Status status =
+          CatchExceptions(std::string(what) + " " + where, [&] { return stage(*item); });
       if (!status.ok()) {
         error.Set(status.WithContext(where));
-        frames.Close();
+        in.Close();
         break;
       }
-      processed.losses = processor_->losses();
-      if (!results.Push(std::move(processed))) break;
+      if (!out.Push(std::move(*item))) break;
     }
-    results.Close();
+    out.Close();
+  };
+  std::thread cnn([&] {
+    process_stage(frames, estimated, "estimating", [&](FrameInFlight& item) {
+      return processor_->Estimate(item.result, person_workers);
+    });
+  });
+  WorkerPool back_end_workers(options_.back_end_workers);
+  std::thread back_ends([&] {
+    process_stage(estimated, results, "fitting", [&](FrameInFlight& item) {
+      VNECT_RETURN_IF_ERROR(processor_->Fit(item.result, back_end_workers));
+      item.losses = processor_->losses();
+      return OkStatus();
+    });
   });
 
   auto stop_all = [&] {
     stop_requested_.store(true);
     frames.Close();
+    estimated.Close();
     results.Close();
   };
-  while (std::optional<ProcessedFrame> item = results.Pop()) {
+  while (std::optional<FrameInFlight> item = results.Pop()) {
     FrameResult& result = item->result;
     const std::string where = "frame " + std::to_string(result.frame.index);
     Stopwatch watch;
@@ -231,9 +244,10 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   // The source ended, a stop was requested, or something failed: let the threads finish.
   if (!error.Get().ok()) stop_all();
   decoder.join();
-  processor.join();
+  cnn.join();
+  back_ends.join();
   summary->dropped_frames = dropped_frames_.load();
-  summary->losses = processor_->losses();  // The processing thread has ended.
+  summary->losses = processor_->losses();  // The back-end thread has ended.
   // The outputs hold the frames written, after an error too.
   if (summary->frames > 0) {
     error.Set(CatchExceptions("finishing the outputs", [&] { return sink.Finish(); }));

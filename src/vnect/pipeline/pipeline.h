@@ -20,12 +20,17 @@ struct PipelineOptions {
   // is lost). Live sources: the oldest waiting frame is dropped (the queue never grows, the CNN
   // always gets a recent frame). 1–64.
   int frame_queue_capacity = 2;
-  // Results that may wait for the sink (output writing); the CNN thread blocks when it is full.
+  // Frames whose networks are done that may wait for the back ends; the CNN thread blocks when it
+  // is full. 1–64.
+  int estimate_queue_capacity = 1;
+  // Results that may wait for the sink (output writing); the back-end thread blocks when it is full.
   int result_queue_capacity = 2;
-  // Threads that follow people side by side (each person's network pass, each hand's and each
-  // back end on one; the CNN thread is one of them), 1–64. One network split over threads instead stalls at every
-  // operator when another process is busy (XNNPACK with 2 threads measured 5–27x slower here).
+  // Threads that run the networks of people side by side (each person's landmark pass, each
+  // hand's; the CNN thread is one of them), 1–64. One network split over threads instead stalls at
+  // every operator when another process is busy (XNNPACK with 2 threads measured 5–27x slower here).
   int person_workers = 1;
+  // Threads that run people's back ends side by side (the back-end thread is one of them), 1–64.
+  int back_end_workers = 1;
 
   Status Validate() const;
 };
@@ -43,12 +48,14 @@ struct PipelineSummary {
   std::string Report() const;
 };
 
-// Frame source → FrameProcessor (the regressor, each person's back end, the tracking states) →
-// sink, on three threads (decode; CNN + back ends; the caller's thread for the sink) so that
-// decoding and output writing overlap the CNN, and person_workers − 1 more that take people's work
-// off the CNN thread (worker_pool.h). Results reach the sink in frame order. It only
-// schedules: what happens to a frame is the processor's. This is the only place that knows about
-// threads, queues and clocks; the stages are thread-unaware.
+// Frame source → FrameProcessor (the regressor, then each person's back end and the tracking
+// states) → sink, on four threads (decode; the CNN, FrameProcessor::Estimate; the back ends,
+// FrameProcessor::Fit; the caller's thread for the sink) so that decoding, the back ends of frame t
+// and output writing overlap the networks of frame t + 1, and person_workers − 1 and
+// back_end_workers − 1 more that take people's work off the CNN and back-end threads
+// (worker_pool.h). Results reach the sink in frame order. It only schedules: what happens to a
+// frame is the processor's. This is the only place that knows about threads, queues and clocks;
+// the stages are thread-unaware.
 class Pipeline {
  public:
   // Called on the caller's thread after the sink wrote a frame, with the frame's complete times

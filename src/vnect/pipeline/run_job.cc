@@ -41,12 +41,16 @@ Status RunJobOptions::Validate() const {
 
 namespace {
 
-// How many tasks of a frame run side by side: one thread per person (with --hands, per hand: the
-// hand path's tasks), as many as there are cores.
+int Cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+// How many network tasks of a frame run side by side: one thread per person (with --hands, per
+// hand: the hand path's tasks), as many as there are cores.
 int PersonWorkers(int max_people, bool hands) {
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::min(hands ? 2 * max_people : max_people, cores);
+  return std::min(hands ? 2 * max_people : max_people, Cores());
 }
+
+// How many back ends run side by side: one per person, as many as there are cores.
+int BackEndWorkers(int max_people) { return std::min(max_people, Cores()); }
 
 }  // namespace
 
@@ -57,6 +61,7 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& requested)
   options.regressor.max_people = options.max_people;
   options.regressor.person_workers = options.pipeline.person_workers =
       PersonWorkers(options.max_people, options.regressor.hands);
+  options.pipeline.back_end_workers = BackEndWorkers(options.max_people);
   std::unique_ptr<RunJob> job(new RunJob());
   job->options_ = options;
   // A floor that is not a plane fails here, before the video is opened.
