@@ -6,7 +6,8 @@
 # 30 mm of the floor (scripts/grounding_video_metrics.py), the share of all BVH frames whose lowest
 # foot joint is within 3 cm of the grid when three.js's BVHLoader plays the file
 # (tools/js/check_bvh_floor.mjs), and the median distance of the fitted skeleton's projection to
-# the network's confident keypoints (14 evaluation joints, confidence >= 0.5), px.
+# the network's confident keypoints (14 evaluation joints, confidence >= 0.5), px, and the jitter
+# (mean |second difference|, camera space, mm/frame²) of the root and of all joints.
 # Usage: bash scripts/grounding_videos.sh [VIDEO_NAME...]   (default: all five below)
 #   env: VNECT=build/apps/vnect/vnect, DATA=../shared/data, KEEP=dir (keep the runs there),
 #   RUN_ARGS="..." (more `vnect run` arguments for every run).
@@ -26,8 +27,8 @@ mkdir -p "$WORK"
 # label and the `vnect run` flags that make it.
 MODES=("unlocked:--no-lock-feet" "locked:--lock-feet")
 
-printf '%-30s %-9s %12s %13s %15s %13s %9s\n' video feet floor_known normal_moves \
-  on_floor_world on_grid_bvh kp_px
+printf '%-30s %-9s %12s %13s %15s %13s %9s %11s %12s\n' video feet floor_known normal_moves \
+  on_floor_world on_grid_bvh kp_px root_jitter joint_jitter
 for video in "${VIDEOS[@]}"; do
   input="$DATA/video/$video.mp4"
   [ -f "$input" ] || { echo "grounding_videos.sh: no video $input" >&2; exit 1; }
@@ -51,7 +52,8 @@ def deg(x): return "-" if x is None else f"{x:.2f}"
 known = metrics["floor_known_frame"]
 print(f"{video:30s} {label:9s} {'-' if known is None else known:>12} "
       f"{deg(metrics.get('normal_moves_max_deg')):>13} {pct(metrics['on_floor_fraction']):>15} "
-      f"{grid + ' %':>13} {metrics['reprojection_median_px']:>9.2f}")
+      f"{grid + ' %':>13} {metrics['reprojection_median_px']:>9.2f} "
+      f"{metrics['root_jitter_mm']:>11.2f} {metrics['joint_jitter_mm']:>12.2f}")
 EOF
   done
 done

@@ -9,6 +9,9 @@ Status FootLockSolverOptions::Validate() const {
   for (double w : {pose_weight, lock_weight, floor_weight}) {
     if (!(w > 0.0) || !std::isfinite(w)) return InvalidArgumentError("foot lock weights must be > 0");
   }
+  if (!(ray_weight >= 0.0) || !std::isfinite(ray_weight)) {
+    return InvalidArgumentError("foot lock ray_weight must be >= 0");
+  }
   if (!(root_sigma_mm.minCoeff() > 0.0) || !root_sigma_mm.allFinite()) {
     return InvalidArgumentError("foot lock root_sigma_mm must be > 0");
   }
@@ -52,6 +55,14 @@ FootLockSolver::FootLockSolver(const Skeleton& skeleton, const FootLockSolverOpt
     problem_.AddResidualBlock(lock_costs_.back().get(), nullptr, x_.data());
     problem_.AddResidualBlock(floor_costs_.back().get(), nullptr, x_.data());
   }
+  if (options.ray_weight > 0.0) {
+    filtered_mm_.resize(model_.num_joints(), Eigen::Vector3d::UnitZ());
+    for (int j = 0; j < model_.num_joints(); ++j) {
+      ray_costs_.push_back(
+          std::make_unique<ViewRayCost>(&model_, j, &filtered_mm_[j], options.ray_weight));
+      problem_.AddResidualBlock(ray_costs_.back().get(), nullptr, x_.data());
+    }
+  }
   root_cost_ = std::make_unique<RootPriorCost>(model_, &target_.root_prior_mm, options.root_sigma_mm);
   problem_.AddResidualBlock(root_cost_.get(), nullptr, x_.data());
   solver_options_.minimizer_type = ceres::TRUST_REGION;
@@ -66,6 +77,7 @@ FootLockResult FootLockSolver::Solve(const FootLockTarget& target) {
   target_ = target;
   const JointPositions filtered = ForwardKinematics(model_.skeleton(), target.rotations, target.root_mm);
   for (int j = 0; j < model_.num_joints(); ++j) pose_target_.joints_3d_mm[j] = filtered[j] - target.root_mm;
+  if (!ray_costs_.empty()) filtered_mm_ = filtered;
   model_.SetReference(target.rotations);
   x_.setZero();
   x_.head<3>() = target.root_mm;

@@ -19,13 +19,18 @@
 namespace vnect::fitting {
 
 struct FootLockSolverOptions {
-  // E = ω_pose E_pose + ω_lock E_lock + ω_floor E_floor + E_root (docs/fitting.md, "Grounding").
+  // E = ω_pose E_pose + ω_lock E_lock + ω_floor E_floor + ω_ray E_ray + E_root (docs/fitting.md, "Grounding").
   // E_pose is E_IK against the filtered root-relative pose (every joint, mm²): the solve changes
   // the filtered pose only as much as the feet need. ω_lock and ω_floor (per mm²) make a planted
   // foot and the floor win over it: a 10 mm lock error costs as much as moving one joint by 10·√ω.
   double pose_weight = 1.0;
   double lock_weight = 100.0;
   double floor_weight = 100.0;
+  // ω_ray E_ray (ground_cost_terms.h), every joint kept on its viewing ray from the filtered pose:
+  // the legs reach a held foot by bending in depth, not across the image, so they stay on the
+  // person (`vnect run`, whose anchors lie on the feet's rays). Per mm² across the ray; 0: no
+  // term (`vnect fit`, whose anchors are where a foot was planted, off its ray); >= 0.
+  double ray_weight = 0.0;
   // E_root: how far the root may leave its prior (the filtered root, plus the correction the feet
   // made before): a displacement of σ costs as much as 1 mm² of E_pose. Loose in depth (z), which
   // the image measures only through the person's size, so planted feet set it; firmer across
@@ -77,6 +82,8 @@ class FootLockSolver {
   std::vector<std::unique_ptr<IkCost>> pose_costs_;
   std::vector<std::unique_ptr<FootLockCost>> lock_costs_;
   std::vector<std::unique_ptr<FloorCost>> floor_costs_;
+  std::vector<std::unique_ptr<ViewRayCost>> ray_costs_;
+  JointPositions filtered_mm_;  // The filtered pose in camera space: the rays of E_ray.
   std::unique_ptr<RootPriorCost> root_cost_;
   ceres::Problem problem_;
   ceres::Solver::Options solver_options_;

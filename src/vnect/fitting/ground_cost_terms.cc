@@ -34,6 +34,21 @@ bool FloorCost::Evaluate(double const* const* parameters, double* residuals,
   return true;
 }
 
+bool ViewRayCost::Evaluate(double const* const* parameters, double* residuals,
+                           double** jacobians) const {
+  const double* x = parameters[0];
+  // A ray through the camera centre itself has no direction: no term then.
+  const double s = ray_point_mm_->norm() > 1.0 ? std::sqrt(weight_) : 0.0;
+  const Eigen::Vector3d ray = ray_point_mm_->normalized();
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - ray * ray.transpose();
+  Eigen::Map<Eigen::Vector3d> r(residuals);
+  r = s * across * model_->Positions(x)[joint_];
+  if (jacobians != nullptr && jacobians[0] != nullptr) {
+    Jacobian(jacobians[0]) = s * across * model_->Jacobian(x).middleRows<3>(3 * joint_);
+  }
+  return true;
+}
+
 bool RootPriorCost::Evaluate(double const* const* parameters, double* residuals,
                              double** jacobians) const {
   const Eigen::Map<const Eigen::Vector3d> root(parameters[0]);

@@ -52,6 +52,26 @@ class FloorCost final : public PoseCostFunction {
   double weight_;
 };
 
+// E_ray = w ‖(I − r̂ r̂ᵀ) p_j‖² (mm²), r̂ the unit direction from the camera centre (the origin of
+// camera space) to where the joint was before the solve: the joint kept on its viewing ray, free
+// to move along it. With no lens distortion (it is removed before the fit) that is the joint's
+// place in the image, measured in mm at its depth: the solve may change how deep a knee is, not
+// where it is drawn.
+class ViewRayCost final : public PoseCostFunction {
+ public:
+  ViewRayCost(PoseModel* model, int joint, const Eigen::Vector3d* ray_point_mm, double weight)
+      : PoseCostFunction(3, model->num_params()),
+        model_(model), joint_(joint), ray_point_mm_(ray_point_mm), weight_(weight) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  PoseModel* model_;
+  int joint_;
+  const Eigen::Vector3d* ray_point_mm_;  // Any point on the ray other than the camera centre.
+  double weight_;
+};
+
 // E_root = Σ_axes ((d − d_prior)_axis / σ_axis)² (dimensionless, weight 1 per σ²): the root held
 // near the filtered root, firmly across the image (σ_xy) and loosely in depth (σ_z), which the
 // image constrains only through the person's size, so that planted feet can set the depth.

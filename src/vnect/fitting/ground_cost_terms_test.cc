@@ -59,6 +59,22 @@ TEST_F(GroundCostTermsTest, FloorIsAOneSidedWall) {
   EXPECT_NEAR(testing::TermCost(wall, x_), 0.5 * 100.0 * 400.0, 1e-6);
 }
 
+TEST_F(GroundCostTermsTest, ViewRayCostsOnlyWhatLeavesTheRay) {
+  const Eigen::Vector3d knee = model_.Positions(x_.data())[kRightKnee];
+  Eigen::Vector3d ray_point = 0.5 * knee;  // Any point of the ray.
+  ViewRayCost ray(&model_, kRightKnee, &ray_point, 10.0);
+  EXPECT_NEAR(testing::TermCost(ray, x_), 0.0, 1e-9);
+  // Along the ray: still nothing. Across it by 3 mm: 0.5 · 10 · 9.
+  ray_point = 2.0 * knee;
+  EXPECT_NEAR(testing::TermCost(ray, x_), 0.0, 1e-9);
+  const Eigen::Vector3d across = knee.cross(Eigen::Vector3d::UnitX()).normalized();
+  ray_point = knee - 3.0 * across;
+  EXPECT_NEAR(testing::TermCost(ray, x_), 0.5 * 10.0 * 9.0, 0.05);  // The ray turns a little.
+  testing::ExpectGradientsMatch(ray, x_);
+  ray_point.setZero();  // No ray: no term.
+  EXPECT_EQ(testing::TermCost(ray, x_), 0.0);
+}
+
 TEST_F(GroundCostTermsTest, RootPriorWeighsEachAxisByItsSigma) {
   Eigen::Vector3d prior = x_.head<3>();
   RootPriorCost root(model_, &prior, Eigen::Vector3d(2.0, 2.0, 50.0));

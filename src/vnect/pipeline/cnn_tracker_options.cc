@@ -23,6 +23,7 @@ SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   options.grounding.feet_set_depth = false;
   options.grounding.anchors_on_rays = true;
   options.grounding.ray_anchor_follow_s = 0.1;
+  options.grounding.solver.ray_weight = 100.0;
   // The floor's tilt held to its first estimate unless the planted toes spread over more than
   // about 0.85 m (ground_plane_estimator.h): the normal moved up to 8° after "estimated" on the
   // shared videos, < 1.4° with this (docs/fitting.md, "Grounding"). Held, it can be estimated
