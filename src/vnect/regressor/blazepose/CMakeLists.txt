@@ -3,7 +3,7 @@ vnect_module(blazepose
   SOURCES rect.cc ssd_anchors.cc pose_detection.cc image_to_tensor.cc region_of_interest.cc
           landmark_decoding.cc aux_landmark_smoother.cc joint_mapping.cc person_tracks.cc
           search_regions.cc
-          blazepose_regressor.cc
+          person_mask.cc blazepose_regressor.cc
           blazepose_drawing.cc
   PUBLIC_DEPS vnect_regressor vnect_infer opencv_core opencv_imgproc)
 
@@ -11,7 +11,7 @@ vnect_module(blazepose
 vnect_test(blazepose_test
   SOURCES ssd_anchors_test.cc pose_detection_test.cc image_to_tensor_test.cc
           region_of_interest_test.cc landmark_decoding_test.cc aux_landmark_smoother_test.cc
-          joint_mapping_test.cc person_tracks_test.cc search_regions_test.cc
+          joint_mapping_test.cc person_tracks_test.cc search_regions_test.cc person_mask_test.cc
           mediapipe_reference.cc
   DEPS vnect_blazepose nlohmann_json::nlohmann_json opencv_imgcodecs)
 

@@ -7,16 +7,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vnect/regressor/blazepose/pose_connections.h"
+
 namespace vnect::blazepose {
 namespace {
-
-// MediaPipe's POSE_CONNECTIONS.
-constexpr std::array<std::pair<int, int>, 35> kConnections = {{
-    {0, 1},   {1, 2},   {2, 3},   {3, 7},   {0, 4},   {4, 5},   {5, 6},   {6, 8},   {9, 10},
-    {11, 12}, {11, 13}, {13, 15}, {15, 17}, {15, 19}, {15, 21}, {17, 19}, {12, 14}, {14, 16},
-    {16, 18}, {16, 20}, {16, 22}, {18, 20}, {11, 23}, {12, 24}, {23, 24}, {23, 25}, {24, 26},
-    {25, 27}, {26, 28}, {27, 29}, {28, 30}, {29, 31}, {30, 32}, {27, 31}, {28, 32},
-}};
 
 // BlazePose numbers the person's left side with odd indices from 1 (face) and 11 (body) on.
 enum class Side { kLeft, kRight, kMiddle };
@@ -68,7 +62,7 @@ cv::Mat DrawBlazePose(const cv::Mat& bgr, const BlazePoseResult& result,
     cv::line(out, corners[k], corners[(k + 1) % 4], {0, 220, 255}, scale, cv::LINE_AA, kShift);
   }
   const auto& lm = result.landmarks;
-  for (const auto& [a, b] : kConnections) {
+  for (const auto& [a, b] : kPoseConnections) {
     const Side side = SideOf(a) == SideOf(b) ? SideOf(a) : Side::kMiddle;
     cv::line(out, ToDrawing(lm[a].x, lm[a].y), ToDrawing(lm[b].x, lm[b].y), ColorOf(side),
              scale, cv::LINE_AA, kShift);

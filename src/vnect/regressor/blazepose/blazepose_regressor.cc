@@ -7,6 +7,7 @@
 
 #include "vnect/regressor/blazepose/image_to_tensor.h"
 #include "vnect/regressor/blazepose/joint_mapping.h"
+#include "vnect/regressor/blazepose/person_mask.h"
 #include "vnect/regressor/blazepose/region_of_interest.h"
 #include "vnect/regressor/blazepose/search_regions.h"
 
@@ -356,16 +357,40 @@ Status BlazePoseRegressor::FindNewcomers(const cv::Mat& bgr_image, int64_t times
   const bool several = options_.people.max_people > 1;
   // The best detections of people not yet followed, as many as there is room for.
   std::vector<PoseDetection> candidates;
-  std::vector<NormalizedRect> rois;
   for (const PoseDetection& detection : detections) {
     if (people.size() + candidates.size() >= static_cast<size_t>(options_.people.max_people)) break;
     if (tracks_.Tracks(SightingOf(detection, width, height))) continue;
     candidates.push_back(detection);
+  }
+  VNECT_ASSIGN_OR_RETURN(const std::vector<PoseDetection> hidden,
+                         AdmitNewcomers(bgr_image, candidates, /*masked=*/false, timestamp_us,
+                                        runner, people));
+  if (!several || hidden.empty() ||
+      people.size() >= static_cast<size_t>(options_.people.max_people)) {
+    return OkStatus();
+  }
+  // A detection whose pass found someone already followed: the person it saw may be behind them
+  // (the landmark network follows the nearer of two overlapping people). Once more in the same
+  // region, with everyone found painted out (person_mask.h).
+  std::vector<const BlazePoseResult*> bodies;
+  for (const BlazePosePerson& person : people) bodies.push_back(&person.result);
+  const cv::Mat masked = MaskPeople(bgr_image, bodies);
+  return AdmitNewcomers(masked, hidden, /*masked=*/true, timestamp_us, runner, people).status();
+}
+
+StatusOr<std::vector<PoseDetection>> BlazePoseRegressor::AdmitNewcomers(
+    const cv::Mat& bgr_image, const std::vector<PoseDetection>& candidates, bool masked,
+    int64_t timestamp_us, ParallelRunner& runner, std::vector<BlazePosePerson>& people) {
+  const int width = bgr_image.cols, height = bgr_image.rows;
+  const bool several = options_.people.max_people > 1;
+  std::vector<NormalizedRect> rois;
+  for (const PoseDetection& detection : candidates) {
     rois.push_back(RoiFromAlignmentPoints(detection.keypoints[0], detection.keypoints[1], width,
                                           height, options_.roi_scale));
   }
   VNECT_ASSIGN_OR_RETURN(std::vector<BlazePoseResult> passes,
                          LandmarksInRois(bgr_image, rois, runner));
+  std::vector<PoseDetection> on_someone_followed;
   for (size_t i = 0; i < candidates.size(); ++i) {
     BlazePoseResult& result = passes[i];
     if (!result.detected) continue;
@@ -374,7 +399,12 @@ Status BlazePoseRegressor::FindNewcomers(const cv::Mat& bgr_image, int64_t times
       continue;
     }
     const PersonSighting sighting = SightingOf(result);
-    if (tracks_.Tracks(sighting)) continue;  // Two detections of one person.
+    // Two detections of one person, or one behind another; with everyone painted out, only a
+    // pass that found someone's landmarks again.
+    if (masked ? tracks_.LandsOnSomeoneFollowed(sighting) : tracks_.Tracks(sighting)) {
+      on_someone_followed.push_back(candidates[i]);
+      continue;
+    }
     const std::optional<PersonTracks::Admission> admitted = tracks_.Add(timestamp_us, sighting);
     if (!admitted) break;
     result.from_detector = true;
@@ -383,7 +413,7 @@ Status BlazePoseRegressor::FindNewcomers(const cv::Mat& bgr_image, int64_t times
     people.push_back(BlazePosePerson{
         .id = admitted->id, .new_person = admitted->new_person, .result = std::move(result)});
   }
-  return OkStatus();
+  return on_someone_followed;
 }
 
 void BlazePoseRegressor::PlaceNextRegions(int width, int height, int64_t timestamp_us,

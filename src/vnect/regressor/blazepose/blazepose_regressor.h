@@ -129,9 +129,19 @@ class BlazePoseRegressor : public PoseRegressor {
   StatusOr<std::vector<BlazePoseResult>> LandmarksInRois(const cv::Mat& bgr_image,
                                                          const std::vector<NormalizedRect>& rois,
                                                          ParallelRunner& runner);
-  // The detector's newcomers (up to max_people in all), added to `people` and followed.
+  // The detector's newcomers (up to max_people in all), added to `people` and followed; with
+  // several people, a detection whose pass lands on someone already followed gets a second pass
+  // with everyone found painted out (person_mask.h).
   Status FindNewcomers(const cv::Mat& bgr_image, int64_t timestamp_us, ParallelRunner& runner,
                        std::vector<BlazePosePerson>& people);
+  // A landmark pass in each candidate detection's region of `bgr_image` (`masked`: with everyone
+  // followed painted out); who is clearly a person and not yet followed is added to `people`.
+  // Returns the candidates whose pass found someone already followed.
+  StatusOr<std::vector<PoseDetection>> AdmitNewcomers(const cv::Mat& bgr_image,
+                                                      const std::vector<PoseDetection>& candidates,
+                                                      bool masked, int64_t timestamp_us,
+                                                      ParallelRunner& runner,
+                                                      std::vector<BlazePosePerson>& people);
   // Places each person's next region from their smoothed auxiliary landmarks; a degenerate one
   // ends their track (the next search finds them again).
   void PlaceNextRegions(int width, int height, int64_t timestamp_us,

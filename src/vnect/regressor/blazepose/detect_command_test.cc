@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -90,6 +92,27 @@ TEST(VnectDetect, FindsEveryChildOfTheRowOnce) {
   // Five different children: their noses at least 60 px apart across the 600-px row.
   std::sort(noses.begin(), noses.end());
   for (size_t i = 1; i < noses.size(); ++i) EXPECT_GT(noses[i] - noses[i - 1], 60.0) << i;
+}
+
+// Two of the five skiers stand behind others. The detector finds four; the landmark pass in the
+// fourth one's region lands on the skier in front of him unless that skier is painted out
+// (person_mask.h). The fifth, half hidden behind the blue one, the detector does not find.
+TEST(VnectDetect, FindsTheSkierBehindAnother) {
+  const fs::path dir = TempDir("skiers");
+  const CommandResult r = RunDetect("--image " + kImages + "/more/coco_000000197388.jpg " +
+                                    "--max-people 6 --json " + (dir / "out.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = ReadJson(dir / "out.json");
+  ASSERT_EQ(j["people"].size(), 4u) << r.output;
+  // The one behind: his nose (bib 30, top right) at about (586, 82); the nose of the one in front
+  // of him is 100 px lower.
+  int near_bib_30 = 0;
+  for (const nlohmann::json& person : j["people"]) {
+    const double x = person["landmarks"][0][0].get<double>();
+    const double y = person["landmarks"][0][1].get<double>();
+    if (std::hypot(x - 586.0, y - 82.0) < 30.0) ++near_bib_30;
+  }
+  EXPECT_EQ(near_bib_30, 1);
 }
 
 TEST(VnectDetect, NobodyIsNotAnError) {

@@ -79,6 +79,10 @@ class PersonTracks {
   // Whether `candidate` is someone already followed: by landmarks when it has them, else by its
   // centre (same_person_distance).
   bool Tracks(const PersonSighting& candidate) const;
+  // Whether `candidate`'s landmarks lie on someone followed (their mean distance alone, not the
+  // boxes' overlap): for a pass made with everyone followed painted out, whose person may stand
+  // right behind someone followed, boxes overlapping, and still be someone else.
+  bool LandsOnSomeoneFollowed(const PersonSighting& candidate) const;
 
   // Follows a newcomer found this frame (after Follow). nullopt when max_people are followed.
   struct Admission {

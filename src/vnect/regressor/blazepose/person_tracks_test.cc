@@ -79,6 +79,17 @@ TEST(PersonTracks, ADetectionOfSomeoneFollowedIsNotANewcomer) {
   EXPECT_FALSE(tracks.Tracks(Person(140, 300)));
 }
 
+TEST(PersonTracks, OnlyTheSameLandmarksLandOnSomeoneFollowed) {
+  PersonTracks tracks(Options(3));
+  tracks.Add(0, Person(100, 300));
+  tracks.Follow(kFrameUs, {{0, Person(100, 300)}});
+  EXPECT_TRUE(tracks.LandsOnSomeoneFollowed(Person(105, 300)));
+  // Left and right swapped: the same box, which Tracks counts as them, but other landmarks.
+  EXPECT_TRUE(tracks.Tracks(Person(100, 300, /*mirrored=*/true)));
+  EXPECT_FALSE(tracks.LandsOnSomeoneFollowed(Person(100, 300, /*mirrored=*/true)));
+  EXPECT_FALSE(tracks.LandsOnSomeoneFollowed(Person(160, 300)));
+}
+
 TEST(PersonTracks, OfTwoTracksOnOnePersonTheOneThatJumpedLosesThem) {
   PersonTracks tracks(Options(2));
   tracks.Add(0, Person(100, 300));
