@@ -48,6 +48,7 @@ Status FrameProcessor::Process(FrameResult& result) {
 
 Status FrameProcessor::Process(FrameResult& result, ParallelRunner& runner) {
   VNECT_RETURN_IF_ERROR(Estimate(result, runner));
+  VNECT_RETURN_IF_ERROR(Refine(result, runner));
   return Fit(result, runner);
 }
 
@@ -55,11 +56,8 @@ Status FrameProcessor::Estimate(FrameResult& result, ParallelRunner& runner) {
   const Frame& frame = result.frame;
   Stopwatch watch;
   VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> estimates,
-                         regressor_->ProcessWith(frame.bgr, frame.timestamp_us, runner));
+                         regressor_->ProcessUnrefined(frame.bgr, frame.timestamp_us, runner));
   result.times.regressor_us = watch.ElapsedMicros();
-  const std::optional<int64_t> hands_us = regressor_->last_hands_us();
-  result.hand_path = hands_us.has_value();
-  result.times.hands_us = hands_us.value_or(0);
   result.people.clear();
   result.people.reserve(estimates.size());
   for (PersonEstimate& estimate : estimates) {
@@ -73,6 +71,25 @@ Status FrameProcessor::Estimate(FrameResult& result, ParallelRunner& runner) {
     person.track_id = id;
     person.estimate = std::move(estimate);
   }
+  return OkStatus();
+}
+
+Status FrameProcessor::Refine(FrameResult& result, ParallelRunner& runner) {
+  std::vector<PersonEstimate> estimates;
+  estimates.reserve(result.people.size());
+  for (PersonResult& person : result.people) estimates.push_back(std::move(person.estimate));
+  Stopwatch watch;
+  const Status refined =
+      regressor_->Refine(result.frame.bgr, result.frame.timestamp_us, estimates, runner);
+  result.times.regressor_us += watch.ElapsedMicros();
+  VNECT_RETURN_IF_ERROR(refined);
+  if (estimates.size() != result.people.size()) {
+    return InternalError(regressor_->name() + " changed the number of people when refining");
+  }
+  for (size_t i = 0; i < estimates.size(); ++i) result.people[i].estimate = std::move(estimates[i]);
+  const std::optional<int64_t> hands_us = regressor_->last_hands_us();
+  result.hand_path = hands_us.has_value();
+  result.times.hands_us = hands_us.value_or(0);
   return OkStatus();
 }
 

@@ -32,16 +32,19 @@ class FrameProcessor {
 
   // Fills `result` from `result.frame`: the people in view with their poses and skeletons, the
   // new person's skeleton, the camera, and the regressor's and back ends' times. A regressor that
-  // gives one track id twice in a frame is an internal error. Estimate, then Fit.
+  // gives one track id twice in a frame is an internal error. Estimate, Refine, then Fit.
   Status Process(FrameResult& result);
   // The same, with the people's work spread over `runner`'s workers.
   Status Process(FrameResult& result, ParallelRunner& runner);
 
-  // The two halves of Process, which touch disjoint state (the regressor; the tracks and their
-  // back ends), so that a pipeline may run the networks of one frame while the back ends fit the
-  // one before, each half on its own thread, frames in order in each. Estimate fills the people's
-  // track ids and estimates and the regressor's and hands' times.
+  // The three stages of Process, which touch disjoint state (the regressor's first stage; its
+  // refinement, the hand path: PoseRegressor::Refine; the tracks and their back ends), so that a
+  // pipeline may run each on its own thread, frames in order in each: the body networks of frame
+  // t + 2 while the hands of t + 1 are found and t is fitted. Estimate fills the people's track
+  // ids and estimates and the regressor's time; Refine completes the estimates (hands) and adds
+  // its time to the regressor's, with the hands' time.
   Status Estimate(FrameResult& result, ParallelRunner& runner);
+  Status Refine(FrameResult& result, ParallelRunner& runner);
   // Fits the people Estimate found: their poses and skeletons, the new person's skeleton, the
   // camera, the back ends' time, and the losses.
   Status Fit(FrameResult& result, ParallelRunner& runner);

@@ -133,6 +133,8 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   *summary = PipelineSummary();
   BoundedQueue<FrameInFlight> frames(options_.frame_queue_capacity);
   BoundedQueue<FrameInFlight> estimated(options_.estimate_queue_capacity);
+  BoundedQueue<FrameInFlight> refined(options_.estimate_queue_capacity);
+  const bool refines = processor_->regressor().refines();
   BoundedQueue<FrameInFlight> results(options_.result_queue_capacity);
   FirstError error;
   dropped_frames_.store(0);
@@ -187,12 +189,24 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   };
   std::thread cnn([&] {
     process_stage(frames, estimated, "estimating", [&](FrameInFlight& item) {
-      return processor_->Estimate(item.result, person_workers);
+      VNECT_RETURN_IF_ERROR(processor_->Estimate(item.result, person_workers));
+      // A one-stage regressor's refinement does nothing: no thread of its own for it.
+      return refines ? OkStatus() : processor_->Refine(item.result, person_workers);
     });
   });
+  // The hand path on the frame before the one whose bodies the CNN thread finds.
+  WorkerPool refine_workers(refines ? options_.person_workers : 1);
+  std::optional<std::thread> refiner;
+  if (refines) {
+    refiner.emplace([&] {
+      process_stage(estimated, refined, "refining", [&](FrameInFlight& item) {
+        return processor_->Refine(item.result, refine_workers);
+      });
+    });
+  }
   WorkerPool back_end_workers(options_.back_end_workers);
   std::thread back_ends([&] {
-    process_stage(estimated, results, "fitting", [&](FrameInFlight& item) {
+    process_stage(refines ? refined : estimated, results, "fitting", [&](FrameInFlight& item) {
       VNECT_RETURN_IF_ERROR(processor_->Fit(item.result, back_end_workers));
       item.losses = processor_->losses();
       return OkStatus();
@@ -203,6 +217,7 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
     stop_requested_.store(true);
     frames.Close();
     estimated.Close();
+    refined.Close();
     results.Close();
   };
   while (std::optional<FrameInFlight> item = results.Pop()) {
@@ -245,6 +260,7 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   if (!error.Get().ok()) stop_all();
   decoder.join();
   cnn.join();
+  if (refiner.has_value()) refiner->join();
   back_ends.join();
   summary->dropped_frames = dropped_frames_.load();
   summary->losses = processor_->losses();  // The back-end thread has ended.

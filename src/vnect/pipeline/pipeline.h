@@ -20,8 +20,8 @@ struct PipelineOptions {
   // is lost). Live sources: the oldest waiting frame is dropped (the queue never grows, the CNN
   // always gets a recent frame). 1–64.
   int frame_queue_capacity = 2;
-  // Frames whose networks are done that may wait for the back ends; the CNN thread blocks when it
-  // is full. 1–64.
+  // Frames whose networks are done that may wait for the next stage (the hand path, then the back
+  // ends; each queue this long); the thread before blocks when it is full. 1–64.
   int estimate_queue_capacity = 1;
   // Results that may wait for the sink (output writing); the back-end thread blocks when it is full.
   int result_queue_capacity = 2;
@@ -51,9 +51,10 @@ struct PipelineSummary {
 // Frame source → FrameProcessor (the regressor, then each person's back end and the tracking
 // states) → sink, on four threads (decode; the CNN, FrameProcessor::Estimate; the back ends,
 // FrameProcessor::Fit; the caller's thread for the sink) so that decoding, the back ends of frame t
-// and output writing overlap the networks of frame t + 1, and person_workers − 1 and
-// back_end_workers − 1 more that take people's work off the CNN and back-end threads
-// (worker_pool.h). Results reach the sink in frame order. It only schedules: what happens to a
+// and output writing overlap the networks of frame t + 1, and a fifth for a regressor that refines
+// (the hand path, FrameProcessor::Refine: the hands of frame t + 1 beside the bodies of t + 2);
+// person_workers − 1 more for each network stage and back_end_workers − 1 for the back ends take
+// people's (and hands') work off those threads (worker_pool.h). Results reach the sink in frame order. It only schedules: what happens to a
 // frame is the processor's. This is the only place that knows about threads, queues and clocks;
 // the stages are thread-unaware.
 class Pipeline {

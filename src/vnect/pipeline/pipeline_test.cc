@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -51,6 +52,27 @@ class FakeRegressor : public PoseRegressor {
 
  private:
   std::chrono::microseconds delay_;
+};
+
+// A regressor in two stages, as the hand path makes one: its refinement marks each person's box
+// with the frame's timestamp (x_min = timestamp / 1000) and notes the thread it ran on.
+class FakeRefiningRegressor : public FakeRegressor {
+ public:
+  bool refines() const override { return true; }
+  StatusOr<std::vector<PersonEstimate>> ProcessUnrefined(const cv::Mat& bgr, int64_t timestamp_us,
+                                                         ParallelRunner&) override {
+    first_stage_thread = std::this_thread::get_id();
+    return Process(bgr, timestamp_us);
+  }
+  Status Refine(const cv::Mat&, int64_t timestamp_us, std::vector<PersonEstimate>& people,
+                ParallelRunner&) override {
+    refine_thread = std::this_thread::get_id();
+    for (PersonEstimate& person : people) person.box.x_min = timestamp_us / 1000.0;
+    return OkStatus();
+  }
+  std::optional<int64_t> last_hands_us() const override { return 5; }
+
+  std::thread::id first_stage_thread, refine_thread;
 };
 
 // Records what it was given; every pose it returns is kTracked.
@@ -189,6 +211,38 @@ TEST(Pipeline, FileSourceGivesEveryFrameInOrderWithItsPeople) {
   EXPECT_EQ(summary.regressor.count(), 30u);
   EXPECT_EQ(summary.back_end.count(), 25u);
   EXPECT_NE(summary.Report().find("tracked 25"), std::string::npos) << summary.Report();
+}
+
+// The refinement of frame t runs on a thread of its own, beside the first stage of t + 1, and
+// every frame reaches the sink refined, in order, with the hands' time.
+TEST(Pipeline, ARefiningRegressorsSecondStageRunsOnItsOwnThread) {
+  std::vector<bool> person(20, true);
+  person[7] = false;
+  FakeSource source(person, /*live=*/false);
+  FakeBackEnd::Log log;
+  auto regressor = std::make_unique<FakeRefiningRegressor>();
+  FakeRefiningRegressor* fake = regressor.get();
+  auto pipeline = MakePipeline(std::move(regressor), &log);
+  std::vector<FrameResult> seen;
+  CallbackSink sink([&](const FrameResult& r) {
+    seen.push_back(r);
+    return OkStatus();
+  });
+  PipelineSummary summary;
+  ASSERT_TRUE(pipeline->Run(source, sink, nullptr, &summary).ok());
+  ASSERT_EQ(seen.size(), 20u);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(seen[i].frame.index, i);
+    EXPECT_TRUE(seen[i].hand_path);
+    EXPECT_EQ(seen[i].times.hands_us, 5);
+    if (!person[i]) continue;
+    ASSERT_EQ(seen[i].people.size(), 1u) << i;
+    EXPECT_EQ(seen[i].people[0].estimate.box.x_min, seen[i].frame.timestamp_us / 1000.0) << i;
+  }
+  EXPECT_NE(fake->first_stage_thread, std::thread::id());
+  EXPECT_NE(fake->refine_thread, std::thread::id());
+  EXPECT_NE(fake->first_stage_thread, fake->refine_thread);
+  EXPECT_EQ(summary.hands.count(), 20u);
 }
 
 TEST(Pipeline, SlowFileConsumerLosesNothing) {

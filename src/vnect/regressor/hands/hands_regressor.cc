@@ -16,7 +16,20 @@ StatusOr<std::vector<PersonEstimate>> HandsRegressor::ProcessWith(const cv::Mat&
                                                                   int64_t timestamp_us,
                                                                   ParallelRunner& runner) {
   VNECT_ASSIGN_OR_RETURN(std::vector<PersonEstimate> people,
-                         body_->ProcessWith(bgr_image, timestamp_us, runner));
+                         ProcessUnrefined(bgr_image, timestamp_us, runner));
+  VNECT_RETURN_IF_ERROR(Refine(bgr_image, timestamp_us, people, runner));
+  return people;
+}
+
+StatusOr<std::vector<PersonEstimate>> HandsRegressor::ProcessUnrefined(const cv::Mat& bgr_image,
+                                                                       int64_t timestamp_us,
+                                                                       ParallelRunner& runner) {
+  return body_->ProcessWith(bgr_image, timestamp_us, runner);
+}
+
+Status HandsRegressor::Refine(const cv::Mat& bgr_image, int64_t timestamp_us,
+                              std::vector<PersonEstimate>& people, ParallelRunner& runner) {
+  (void)timestamp_us;  // Hand regions are tracked from frame to frame, not in time.
   const auto start = std::chrono::steady_clock::now();
   std::vector<HandTracker::Person> owners;  // Whose hands are looked for.
   std::vector<int> present;
@@ -30,7 +43,7 @@ StatusOr<std::vector<PersonEstimate>> HandsRegressor::ProcessWith(const cv::Mat&
   last_hands_us_ = std::chrono::duration_cast<std::chrono::microseconds>(
                        std::chrono::steady_clock::now() - start)
                        .count();
-  return people;
+  return OkStatus();
 }
 
 void HandsRegressor::Reset() {

@@ -23,6 +23,13 @@ class HandsRegressor : public PoseRegressor {
   // them is a task on `runner` (the tracker must hold a copy of the networks per worker).
   StatusOr<std::vector<PersonEstimate>> ProcessWith(const cv::Mat& bgr_image, int64_t timestamp_us,
                                                     ParallelRunner& runner) override;
+  // The two stages of ProcessWith: the body regressor's people; then their hands.
+  bool refines() const override { return true; }
+  StatusOr<std::vector<PersonEstimate>> ProcessUnrefined(const cv::Mat& bgr_image,
+                                                         int64_t timestamp_us,
+                                                         ParallelRunner& runner) override;
+  Status Refine(const cv::Mat& bgr_image, int64_t timestamp_us,
+                std::vector<PersonEstimate>& people, ParallelRunner& runner) override;
   void Reset() override;
   std::string name() const override { return body_->name() + "+hands"; }
   std::optional<int64_t> last_hands_us() const override { return last_hands_us_; }
