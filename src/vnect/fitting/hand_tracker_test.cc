@@ -9,6 +9,7 @@
 
 #include "vnect/fitting/finger_limits.h"
 #include "vnect/fitting/hand_fit.h"
+#include "vnect/fitting/hand_wrists.h"
 #include "vnect/fitting/near_plane_cost.h"
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/fitting/test_util.h"
@@ -240,10 +241,13 @@ TEST(SkeletonTrackerHands, FollowsTheFingersWithConstantBonesAndLeavesTheBodyAlo
   for (int frame = 0; frame < 90; ++frame) {
     const Observation o = person.At(frame, true, rng_a, 2.0);
     auto hands = with_hands->Process(o);
-    auto body = body_only->Process(person.At(frame, true, rng_b, 2.0));
+    const HandFitOptions fit = HandsOn().hands;
+    auto body = body_only->Process(WithWristsFromHands(person.At(frame, true, rng_b, 2.0),
+                                                       fit.min_score, fit.max_wrist_offset));
     ASSERT_TRUE(hands.ok() && body.ok());
-    // The body's fit does not see the hands: every joint but the hand joints (which the fingers'
-    // bones now carry) is where the body-only fit puts it.
+    // The body's fit sees the hands only through its wrists and knuckles (hand_wrists.h): every
+    // joint but the hand joints (which the fingers' bones now carry) is where the body-only fit
+    // of the same wrists puts it.
     for (int j = 0; j < kNumJoints; ++j) {
       if (j == kRightHand || j == kLeftHand) continue;
       EXPECT_LT((hands->joints_3d_global_mm[j] - body->joints_3d_global_mm[j]).norm(), 1e-9);

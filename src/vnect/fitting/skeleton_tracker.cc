@@ -1,8 +1,10 @@
 #include "vnect/fitting/skeleton_tracker.h"
 
 #include <cmath>
+#include <optional>
 
 #include "vnect/core/stopwatch.h"
+#include "vnect/fitting/hand_wrists.h"
 #include "vnect/fitting/retarget.h"
 #include "vnect/skeleton/kinematics.h"
 
@@ -188,8 +190,16 @@ Status SkeletonTracker::CalibrateFrom(std::span<const Observation> observations)
   return OkStatus();
 }
 
-StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& observation) {
-  VNECT_RETURN_IF_ERROR(CheckFinite(observation));
+StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& given) {
+  VNECT_RETURN_IF_ERROR(CheckFinite(given));
+  // With the fingers fitted, the hand network's wrists and knuckles replace the body network's
+  // guesses where it sees the hands (hand_wrists.h); the body is fitted to `observation`.
+  std::optional<Observation> with_hand_wrists;
+  if (hands_ != nullptr) {
+    with_hand_wrists = fitting::WithWristsFromHands(given, options_.hands.min_score,
+                                                    options_.hands.max_wrist_offset);
+  }
+  const Observation& observation = with_hand_wrists.has_value() ? *with_hand_wrists : given;
   VNECT_RETURN_IF_ERROR(EnsureCamera(observation));
   SkeletonPose pose;
   pose.frame = observation.frame;
