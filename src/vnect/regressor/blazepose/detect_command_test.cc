@@ -71,15 +71,20 @@ TEST(VnectDetect, WritesTheIssuesJsonAndADrawing) {
   EXPECT_TRUE(fs::file_size(dir / "out.png") > 1000);
 }
 
+// `vnect detect --max-people 6` on a shared photo (a path under the images folder): its JSON.
+nlohmann::json DetectPeople(const std::string& photo, const std::string& name) {
+  const fs::path dir = TempDir(name);
+  const CommandResult r = RunDetect("--image " + kImages + "/" + photo + " --max-people 6 --json " +
+                                    (dir / "out.json").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return r.exit_code == 0 ? ReadJson(dir / "out.json") : nlohmann::json::object();
+}
+
 // Several people: everyone on the shared photo of five children sitting in a row, each once.
 TEST(VnectDetect, FindsEveryChildOfTheRowOnce) {
-  const fs::path dir = TempDir("children");
-  const CommandResult r = RunDetect("--image " + kImages + "/more/children_sitting.jpg " +
-                                    "--max-people 6 --json " + (dir / "out.json").string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json j = ReadJson(dir / "out.json");
+  const nlohmann::json j = DetectPeople("more/children_sitting.jpg", "children");
   EXPECT_EQ(j["image_size"], nlohmann::json({600, 400}));
-  ASSERT_EQ(j["people"].size(), 5u) << r.output;
+  ASSERT_EQ(j["people"].size(), 5u);
   std::vector<double> noses;
   std::set<int> ids;
   for (const nlohmann::json& person : j["people"]) {
@@ -98,12 +103,8 @@ TEST(VnectDetect, FindsEveryChildOfTheRowOnce) {
 // fourth one's region lands on the skier in front of him unless that skier is painted out
 // (person_mask.h). The fifth, half hidden behind the blue one, the detector does not find.
 TEST(VnectDetect, FindsTheSkierBehindAnother) {
-  const fs::path dir = TempDir("skiers");
-  const CommandResult r = RunDetect("--image " + kImages + "/more/coco_000000197388.jpg " +
-                                    "--max-people 6 --json " + (dir / "out.json").string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json j = ReadJson(dir / "out.json");
-  ASSERT_EQ(j["people"].size(), 4u) << r.output;
+  const nlohmann::json j = DetectPeople("more/coco_000000197388.jpg", "skiers");
+  ASSERT_EQ(j["people"].size(), 4u);
   // The one behind: his nose (bib 30, top right) at about (586, 82); the nose of the one in front
   // of him is 100 px lower.
   int near_bib_30 = 0;
