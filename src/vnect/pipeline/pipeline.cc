@@ -16,7 +16,7 @@
 namespace vnect {
 namespace {
 
-// A frame on its way from the decoder through the CNN and back-end threads to the sink, with when
+// A frame on its way from the decoder through the processing threads to the sink, with when
 // its decoding started and, once fitted, the processor's loss count after it.
 struct FrameInFlight {
   FrameResult result;
