@@ -143,15 +143,17 @@ bool PersonTracks::Tracks(const PersonSighting& candidate) const {
 
 bool PersonTracks::LandsOnSomeoneFollowed(const PersonSighting& candidate) const {
   return std::any_of(live_.begin(), live_.end(), [&](const auto& entry) {
-    const PersonSighting& followed = entry.second.last;
-    return MeanLandmarkDistance(candidate.landmarks, followed.landmarks) <
-           options_.duplicate_distance * std::max(candidate.size, followed.size);
+    return LandmarksCoincide(candidate, entry.second.last);
   });
 }
 
-bool PersonTracks::SamePerson(const PersonSighting& a, const PersonSighting& b) const {
+bool PersonTracks::LandmarksCoincide(const PersonSighting& a, const PersonSighting& b) const {
   return MeanLandmarkDistance(a.landmarks, b.landmarks) <
-             options_.duplicate_distance * std::max(a.size, b.size) ||
+         options_.duplicate_distance * std::max(a.size, b.size);
+}
+
+bool PersonTracks::SamePerson(const PersonSighting& a, const PersonSighting& b) const {
+  return LandmarksCoincide(a, b) ||
          LandmarkBoxIou(a.landmarks, b.landmarks) > options_.duplicate_box_iou;
 }
 

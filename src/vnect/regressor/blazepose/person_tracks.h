@@ -110,6 +110,8 @@ class PersonTracks {
   void ForgetOld(int64_t timestamp_us);
   std::optional<int> ReturningId(int64_t timestamp_us, const PersonSighting& sighting) const;
   bool SamePerson(const PersonSighting& a, const PersonSighting& b) const;
+  // Their landmarks' mean distance is below duplicate_distance body sizes.
+  bool LandmarksCoincide(const PersonSighting& a, const PersonSighting& b) const;
   int LowestFreeId() const;
 
   PersonTrackOptions options_;
