@@ -75,6 +75,7 @@ Status FrameProcessor::Estimate(FrameResult& result, ParallelRunner& runner) {
 }
 
 Status FrameProcessor::Refine(FrameResult& result, ParallelRunner& runner) {
+  if (!regressor_->refines()) return OkStatus();
   std::vector<PersonEstimate> estimates;
   estimates.reserve(result.people.size());
   for (PersonResult& person : result.people) estimates.push_back(std::move(person.estimate));

@@ -42,7 +42,7 @@ class FrameProcessor {
   // pipeline may run each on its own thread, frames in order in each: the body networks of frame
   // t + 2 while the hands of t + 1 are found and t is fitted. Estimate fills the people's track
   // ids and estimates and the regressor's time; Refine completes the estimates (hands) and adds
-  // its time to the regressor's, with the hands' time.
+  // its time to the regressor's, with the hands' time (nothing for a one-stage regressor).
   Status Estimate(FrameResult& result, ParallelRunner& runner);
   Status Refine(FrameResult& result, ParallelRunner& runner);
   // Fits the people Estimate found: their poses and skeletons, the new person's skeleton, the

@@ -189,12 +189,11 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
   };
   std::thread cnn([&] {
     process_stage(frames, estimated, "estimating", [&](FrameInFlight& item) {
-      VNECT_RETURN_IF_ERROR(processor_->Estimate(item.result, person_workers));
-      // A one-stage regressor's refinement does nothing: no thread of its own for it.
-      return refines ? OkStatus() : processor_->Refine(item.result, person_workers);
+      return processor_->Estimate(item.result, person_workers);
     });
   });
-  // The hand path on the frame before the one whose bodies the CNN thread finds.
+  // The hand path on the frame before the one whose bodies the CNN thread finds; a one-stage
+  // regressor has nothing to refine, and no thread for it.
   WorkerPool refine_workers(refines ? options_.person_workers : 1);
   std::optional<std::thread> refiner;
   if (refines) {
