@@ -2,7 +2,7 @@ vnect_module(fitting
   SOURCES pose_model.cc pose_prior.cc near_plane_cost.cc cost_terms.cc retarget.cc root_solver.cc
           skeleton_fitter.cc skeleton_tracker.cc raw_baseline.cc root_filter.cc ground_cost_terms.cc
           foot_lock_solver.cc grounding_stage.cc
-          finger_limits.cc hand_fit.cc hand_tracker.cc hand_wrists.cc
+          finger_limits.cc hand_fit.cc hand_observations.cc hand_tracker.cc hand_wrists.cc
   PUBLIC_DEPS vnect_core vnect_geometry vnect_skeleton vnect_filter vnect_grounding Ceres::ceres Eigen3::Eigen)
 
 vnect_test(fitting_test

@@ -9,6 +9,7 @@
 
 #include "vnect/core/joints.h"
 #include "vnect/fitting/finger_limits.h"
+#include "vnect/fitting/hand_observations.h"
 #include "vnect/geometry/rotation.h"
 #include "vnect/skeleton/hand_topology.h"
 
@@ -37,21 +38,6 @@ Joint WristOf(HandSide side) { return side == HandSide::kRight ? kRightWrist : k
 Joint HandOf(HandSide side) { return side == HandSide::kRight ? kRightHand : kLeftHand; }
 const std::optional<HandObservation>& HandIn(const Hands& hands, HandSide side) {
   return side == HandSide::kRight ? hands.right : hands.left;
-}
-
-// Two hands whose landmarks lie on average within this fraction of the hand's image length (wrist
-// to middle-finger MCP) of each other are one hand found twice.
-constexpr double kSameHandFraction = 0.5;
-
-bool SameHand(const HandObservation& a, const HandObservation& b) {
-  double apart_px = 0.0;
-  for (int k = 0; k < kNumHandLandmarks; ++k) {
-    apart_px += (a.landmarks_px[k] - b.landmarks_px[k]).head<2>().norm() / kNumHandLandmarks;
-  }
-  const auto length_px = [](const HandObservation& h) {
-    return (h.landmarks_px[9] - h.landmarks_px[0]).head<2>().norm();
-  };
-  return apart_px < kSameHandFraction * std::max(length_px(a), length_px(b));
 }
 
 // 0 → 0, 1 → 1 with zero slope at both ends (as the body's pose prior blends).
@@ -174,7 +160,7 @@ HandPose HandTracker::ProcessSide(HandSide side, const std::optional<HandObserva
     // The hand's length in the image, or its metric length at the wrist's depth where the hand
     // points at the camera and looks short (the shared video: 5-8 px).
     const double hand_px = std::max(
-        (hand->landmarks_px[9] - hand->landmarks_px[0]).head<2>().norm(),
+        HandImageLengthPx(*hand),
         camera.fx() * scale * (hand->world_landmarks_mm[9] - hand->world_landmarks_mm[0]).norm() /
             anchor.wrist_in_cam.z());
     const double offset_px = (camera.Project<double>(anchor.wrist_in_cam) - wrist_px).norm();
@@ -270,7 +256,7 @@ void HandTracker::Apply(const Observation& observation, const JointRotations& bo
   // With one hand in view, MediaPipe's two hand regions (each from its own arm's landmarks) can
   // both land on it: the copy whose own arm's fitted wrist is farther from it is not this frame's.
   Hands hands = observation.hands;
-  if (Seen(hands.right) && Seen(hands.left) && SameHand(*hands.right, *hands.left)) {
+  if (Seen(hands.right) && Seen(hands.left) && FoundTwice(*hands.right, *hands.left)) {
     const auto wrist_offset_px = [&](HandSide side) {
       const HandObservation& hand = *HandIn(hands, side);
       return (camera.Project<double>(body_positions[WristOf(side)]) -

@@ -3,10 +3,12 @@
 #include <array>
 #include <optional>
 
+#include "vnect/fitting/hand_observations.h"
+
 namespace vnect::fitting {
 namespace {
 
-constexpr int kWristLandmark = 0, kIndexMcp = 5, kMiddleMcp = 9, kPinkyMcp = 17;
+constexpr int kWristLandmark = 0, kIndexMcp = 5, kPinkyMcp = 17;
 
 struct Arm {
   const std::optional<HandObservation>* hand;
@@ -15,10 +17,6 @@ struct Arm {
 
 Eigen::Vector2d Pixel(const HandObservation& hand, int landmark) {
   return hand.landmarks_px[landmark].head<2>();
-}
-
-double HandLengthPx(const HandObservation& hand) {
-  return (Pixel(hand, kMiddleMcp) - Pixel(hand, kWristLandmark)).norm();
 }
 
 }  // namespace
@@ -34,11 +32,9 @@ Observation WithWristsFromHands(const Observation& observation, double min_score
     if (!hand.has_value() || !hand->tracked || hand->score < min_score) continue;
     offset_px[a] =
         (Pixel(*hand, kWristLandmark) - observation.keypoints_2d[arms[a].wrist].px).norm();
-    if (offset_px[a] <= max_offset * HandLengthPx(*hand)) seen[a] = &*hand;
+    if (offset_px[a] <= max_offset * HandImageLengthPx(*hand)) seen[a] = &*hand;
   }
-  if (seen[0] != nullptr && seen[1] != nullptr &&
-      (Pixel(*seen[0], kWristLandmark) - Pixel(*seen[1], kWristLandmark)).norm() <
-          HandLengthPx(*seen[0])) {
+  if (seen[0] != nullptr && seen[1] != nullptr && FoundTwice(*seen[0], *seen[1])) {
     seen[offset_px[0] <= offset_px[1] ? 1 : 0] = nullptr;  // One hand found as both.
   }
   Observation out = observation;

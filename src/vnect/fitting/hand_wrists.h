@@ -12,9 +12,9 @@ namespace vnect::fitting {
 // network's wrist at confidence 0.1–0.3, so the fitted arm ended beside the hand and the fingers
 // hanging from it were drawn next to the thumb. A hand is used when it is this frame's, with a
 // score of at least `min_score`, and its wrist lies within `max_offset` hand lengths (wrist to
-// middle knuckle, pixels) of the body's wrist keypoint; a hand found as both (one arm out of
-// view: both regions on the one hand, their wrists within a hand length) counts only for the arm
-// whose wrist keypoint is nearer. Everything else of the observation is unchanged.
+// middle knuckle, pixels) of the body's wrist keypoint; a hand found as both (hand_observations.h:
+// FoundTwice) counts only for the arm whose wrist keypoint is nearer. Everything else of the
+// observation is unchanged.
 Observation WithWristsFromHands(const Observation& observation, double min_score,
                                 double max_offset);
 
