@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vnect/regressor/blazepose/joint_mapping.h"
 #include "vnect/regressor/blazepose/pose_connections.h"
 
 namespace vnect::blazepose {
@@ -13,7 +14,8 @@ namespace {
 
 const cv::Scalar kMaskColour(128, 128, 128);
 // The shoulders and hips, around the torso.
-constexpr std::array<int, 4> kTorso = {11, 12, 24, 23};
+constexpr std::array<int, 4> kTorso = {landmark::kLeftShoulder, landmark::kRightShoulder,
+                                       landmark::kRightHip, landmark::kLeftHip};
 
 cv::Point ToPoint(const Landmark& l) {
   return {static_cast<int>(std::lround(l.x)), static_cast<int>(std::lround(l.y))};
@@ -37,8 +39,10 @@ cv::Mat MaskPeople(const cv::Mat& bgr, const std::vector<const BlazePoseResult*>
     for (size_t i = 0; i < kTorso.size(); ++i) torso[i] = ToPoint(lm[kTorso[i]]);
     cv::fillConvexPoly(masked, torso.data(), static_cast<int>(torso.size()), kMaskColour);
     // The head: a disc about the nose, its radius half the ears' distance and a limb's width.
-    const double ears = std::hypot(lm[7].x - lm[8].x, lm[7].y - lm[8].y);
-    cv::circle(masked, ToPoint(lm[0]), static_cast<int>(std::lround(0.5 * ears)) + width,
+    const Landmark& left_ear = lm[landmark::kLeftEar];
+    const Landmark& right_ear = lm[landmark::kRightEar];
+    const double ears = std::hypot(left_ear.x - right_ear.x, left_ear.y - right_ear.y);
+    cv::circle(masked, ToPoint(lm[landmark::kNose]), static_cast<int>(std::lround(0.5 * ears)) + width,
                kMaskColour, cv::FILLED);
   }
   return masked;
