@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Whole-process frame rates of `vnect run` (frames / the process's wall time, 3 runs each, the
-# median) on the shared video: full and lite, with and without --hands, and two and four people
+# median) on the shared video: full and lite, with and without --hands (Holistic's hand network
+# and, with --hand-model lite, MediaPipe Hands' lighter one), and two and four people
 # (the video beside its mirror; that stacked twice). Run it on a quiet machine; compare only
 # numbers from one run. Usage: bash scripts/end_to_end_rates.sh [BUILD_DIR]
 set -euo pipefail
@@ -32,5 +33,7 @@ rate "full, 1 person" --input "$VIDEO" --model full
 rate "full, 1 person, --hands" --input "$VIDEO" --model full --hands
 rate "lite, 1 person" --input "$VIDEO" --model lite
 rate "lite, 1 person, --hands" --input "$VIDEO" --model lite --hands
+rate "full, 1 person, --hands --hand-model lite" --input "$VIDEO" --model full --hands --hand-model lite
+rate "lite, 1 person, --hands --hand-model lite" --input "$VIDEO" --model lite --hands --hand-model lite
 rate "full, 2 people" --input "$WORK/two.mp4" --model full --max-people 2
 rate "full, 4 people" --input "$WORK/four.mp4" --model full --max-people 4

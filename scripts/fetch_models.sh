@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Fetches @mediapipe/pose (the BlazePose models) and @mediapipe/holistic (the hand models) from the
-# npm registry, checks each tarball and every model's SHA-256 (values from
-# ../shared/data/tflite_golden/README.md), and extracts the models into models/.
+# Fetches @mediapipe/pose (the BlazePose models), @mediapipe/holistic (hand_recrop and the full hand
+# landmark network) and @mediapipe/hands (the lite hand landmark network) from the npm registry,
+# checks each tarball and every model's SHA-256 (values from ../shared/data/tflite_golden/README.md;
+# the lite hand network's, which it does not list, as fetched on 2026-12-25), and extracts the
+# models into models/.
 # Idempotent: verified models already in place are kept.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,6 +15,9 @@ DETECTOR_BYTES=2962288  # pose_detection.tflite = the first bytes of pose_soluti
 HOLISTIC_PACKAGE="@mediapipe/holistic@0.5.1675471629"
 HOLISTIC_TARBALL="mediapipe-holistic-0.5.1675471629.tgz"
 HOLISTIC_TARBALL_SHA256="8a3c0632e40e761e637d020738e96dc54d9bbbd4330ce2b206469fe467fd708b"
+HANDS_PACKAGE="@mediapipe/hands@0.4.1675469240"
+HANDS_TARBALL="mediapipe-hands-0.4.1675469240.tgz"
+HANDS_TARBALL_SHA256="bdd5be939c60cbd72a49f4b6141407683cf2a67263598e1a44757d70b3dfcb8a"
 MODEL_DIR=${VNECT_MODEL_DIR:-models}
 
 declare -A MODEL_SHA256=(
@@ -22,6 +27,7 @@ declare -A MODEL_SHA256=(
   [pose_detection.tflite]=a63c614bef30d35947f13be361820b1e4e3bec9cfeebf4d11216a18373108e85
   [hand_landmark_full.tflite]=8c026882c9ec059ce0f8e75266bee5a9a23c341a40e0000df755374d3d1b9b68
   [hand_recrop.tflite]=67d996ce96f9d36fe17d2693022c6da93168026ab2f028f9e2365398d8ac7d5d
+  [hand_landmark_lite.tflite]=d7fde8ac11f8ce03f8663775bfc323f4fc9f2a38062b4f4efa142874ef5b2a48
 )
 
 sha_ok() { [ -f "$1" ] && [ "$(sha256sum "$1" | cut -d' ' -f1)" = "$2" ]; }
@@ -76,6 +82,8 @@ head -c "${DETECTOR_BYTES}" "$work/pose/package/pose_solution_packed_assets.data
 fetch_package "${HOLISTIC_PACKAGE}" "${HOLISTIC_TARBALL}" "${HOLISTIC_TARBALL_SHA256}" holistic
 extract_packed hand_landmark_full.tflite
 extract_packed hand_recrop.tflite
+fetch_package "${HANDS_PACKAGE}" "${HANDS_TARBALL}" "${HANDS_TARBALL_SHA256}" hands
+cp "$work/hands/package/hand_landmark_lite.tflite" "${MODEL_DIR}/hand_landmark_lite.tflite"
 for f in "${!MODEL_SHA256[@]}"; do
   if ! sha_ok "${MODEL_DIR}/$f" "${MODEL_SHA256[$f]}"; then
     echo "error: ${MODEL_DIR}/$f does not have the expected SHA-256" >&2

@@ -13,6 +13,7 @@
 
 #include "command_registry.h"
 #include "vnect/pipeline/run_job.h"
+#include "vnect/regressor/hands/hand_landmarker.h"
 #include "vnect/stream/vmc_sender.h"
 
 namespace vnect::app {
@@ -89,9 +90,17 @@ int RunRun(int argc, char** argv) {
                  "source tree's models/)");
   app.add_option("--threads", options.regressor.num_threads, "inference threads")
       ->capture_default_str();
-  app.add_flag("--hands", options.regressor.hands,
-               "also find the hands (MediaPipe Holistic's hand path: 21 landmarks per hand in the "
-               "pose lines; BlazePose models only)");
+  auto* hands_flag =
+      app.add_flag("--hands", options.regressor.hands,
+                   "also find the hands (MediaPipe Holistic's hand path: 21 landmarks per hand in "
+                   "the pose lines; BlazePose models only)");
+  std::string hand_model = hands::HandLandmarkModelName(options.regressor.hand_model);
+  app.add_option("--hand-model", hand_model,
+                 "hand landmark network: full (MediaPipe Holistic's) or lite (MediaPipe Hands' "
+                 "lighter one: about half the cost, landmarks a little less exact)")
+      ->check(CLI::IsMember({"lite", "full"}))
+      ->needs(hands_flag)
+      ->capture_default_str();
   app.add_option("--max-people", options.max_people,
                  "follow up to N people at once (BlazePose), each with their own id and skeleton; "
                  "above 1 the outputs take their several-people forms (docs/data_formats.md)")
@@ -180,6 +189,7 @@ int RunRun(int argc, char** argv) {
     return app.exit(e);
   }
 
+  options.regressor.hand_model = *hands::HandLandmarkModelFromName(hand_model);
   options.outputs.bvh_floor_frame = bvh_frame == "world";
   options.outputs.vmc_floor_frame = vmc_frame == "world";
   auto parsed_smoothing = ParseSmoothing(smoothing);

@@ -139,11 +139,20 @@ INSTANTIATE_TEST_SUITE_P(AllModels, GoldenTest, testing::ValuesIn(AllCases()), C
 
 // Where the README's absolute bounds are tighter than float32 rounding allows, a float64 run of the
 // reference ops is the judge: XNNPACK here must be no further from it than the real TFLite runtime
-// is (within a factor of 2), output by output. A systematic error in an op would break this.
-class Float64Test : public testing::TestWithParam<std::pair<std::string, std::string>> {};
+// is (within a factor of 2), output by output. A systematic error in an op would break this. A
+// model without goldens (hand_landmark_lite, from @mediapipe/hands) must come within the bounds of
+// its kind (ToleranceFor) of float64 instead.
+struct Float64Case {
+  std::string model;  // Name in tflite_golden, or the kind of ToleranceFor for a model without.
+  std::string file;
+  bool has_golden = true;
+};
+
+class Float64Test : public testing::TestWithParam<Float64Case> {};
 
 TEST_P(Float64Test, XnnpackIsAsCloseToFloat64AsTfliteIs) {
-  const auto& [model_name, file] = GetParam();
+  const std::string& model_name = GetParam().model;
+  const std::string& file = GetParam().file;
   auto model = ReadTfliteModel(kModelDir + "/" + file);
   ASSERT_TRUE(model.ok()) << model.status().ToString();
   const Graph& graph = model->graph;
@@ -170,26 +179,38 @@ TEST_P(Float64Test, XnnpackIsAsCloseToFloat64AsTfliteIs) {
   }
   for (int t : graph.outputs) {
     const std::string& name = graph.tensors[t].name;
+    double our_error = 0.0, excess = 0.0;  // Excess: over the relative term, as GoldenTest.
+    for (size_t i = 0; i < values[t].size(); ++i) {
+      const double diff = std::abs((*xnnpack)->buffer(t)[i] - values[t][i]);
+      our_error = std::max(our_error, diff);
+      excess = std::max(excess, diff - kRelativeTolerance * std::abs(values[t][i]));
+    }
+    if (!GetParam().has_golden) {
+      EXPECT_LE(excess, ToleranceFor(model_name, name).abs) << name << ": " << our_error;
+      continue;
+    }
     const std::vector<float> golden =
         ReadFloats(kGoldenDir + "/" + model_name + "_ramp_" + name + ".f32");
     ASSERT_EQ(golden.size(), values[t].size());
-    double tflite_error = 0.0, our_error = 0.0;
+    double tflite_error = 0.0;
     for (size_t i = 0; i < golden.size(); ++i) {
       tflite_error = std::max(tflite_error, std::abs(golden[i] - values[t][i]));
-      our_error = std::max(our_error, std::abs((*xnnpack)->buffer(t)[i] - values[t][i]));
     }
     EXPECT_LE(our_error, 2.0 * tflite_error)
         << name << ": TFLite is " << tflite_error << " from float64, we are " << our_error;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    LiteDetectorAndHands, Float64Test,
-    testing::Values(std::pair<std::string, std::string>{"lite", "pose_landmark_lite.tflite"},
-                    std::pair<std::string, std::string>{"det", "pose_detection.tflite"},
-                    std::pair<std::string, std::string>{"hand", "hand_landmark_full.tflite"},
-                    std::pair<std::string, std::string>{"recrop", "hand_recrop.tflite"}),
-    [](const auto& info) { return info.param.first; });
+INSTANTIATE_TEST_SUITE_P(LiteDetectorAndHands, Float64Test,
+                         testing::Values(Float64Case{"lite", "pose_landmark_lite.tflite"},
+                                         Float64Case{"det", "pose_detection.tflite"},
+                                         Float64Case{"hand", "hand_landmark_full.tflite"},
+                                         Float64Case{"hand", "hand_landmark_lite.tflite", false},
+                                         Float64Case{"recrop", "hand_recrop.tflite"}),
+                         [](const auto& info) {
+                           return info.param.has_golden ? info.param.model
+                                                        : info.param.model + "_lite_no_golden";
+                         });
 
 }  // namespace
 }  // namespace vnect::infer

@@ -79,6 +79,7 @@ StatusOr<std::unique_ptr<PoseRegressor>> CreatePoseRegressor(const std::string& 
   if (!options.hands) return std::unique_ptr<PoseRegressor>(std::move(regressor));
   hands::HandModelOptions hand_models;
   hand_models.model_dir = blazepose_options.model_dir;
+  hand_models.landmark_model = options.hand_model;
   hand_models.num_threads = options.num_threads;
   hands::HandTrackerOptions hand_options;
   hand_options.workers = options.person_workers;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "vnect/core/status.h"
+#include "vnect/regressor/hands/hand_landmarker.h"
 #include "vnect/regressor/pose_regressor.h"
 
 namespace vnect {
@@ -28,6 +29,8 @@ struct RegressorFactoryOptions {
   // MediaPipe Holistic's hand path on top of the body (--hands; BlazePose models only): every
   // person gets their hands (PersonEstimate::hands). Needs the two hand models in model_dir.
   bool hands = false;
+  // The hand landmark network of that path (--hand-model): Holistic's full one, or lite.
+  hands::HandLandmarkModel hand_model = hands::HandLandmarkModel::kFull;
   // People followed at once (BlazePose only: the location-map network is single-person), >= 1.
   int max_people = 1;
   // Copies of the per-person networks (and of the hand networks), one per worker that follows

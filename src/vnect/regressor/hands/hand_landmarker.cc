@@ -83,13 +83,30 @@ Status CheckImage(const cv::Mat& image) {
 
 }  // namespace
 
+const char* HandLandmarkModelName(HandLandmarkModel model) {
+  return model == HandLandmarkModel::kLite ? "lite" : "full";
+}
+
+std::optional<HandLandmarkModel> HandLandmarkModelFromName(const std::string& name) {
+  for (HandLandmarkModel m : {HandLandmarkModel::kLite, HandLandmarkModel::kFull}) {
+    if (name == HandLandmarkModelName(m)) return m;
+  }
+  return std::nullopt;
+}
+
+const char* HandLandmarkModelFile(HandLandmarkModel model) {
+  return model == HandLandmarkModel::kLite ? "hand_landmark_lite.tflite"
+                                           : "hand_landmark_full.tflite";
+}
+
 StatusOr<std::unique_ptr<HandLandmarker>> HandLandmarker::Create(const HandModelOptions& options) {
   if (options.num_threads < 1) return InvalidArgumentError("hand models need >= 1 thread");
   VNECT_ASSIGN_OR_RETURN(auto recrop, LoadHandModel(options, kRecropModelFile, kRecropInputSize));
-  VNECT_ASSIGN_OR_RETURN(auto landmarker, LoadHandModel(options, kHandModelFile, kHandInputSize));
+  const char* landmark_file = HandLandmarkModelFile(options.landmark_model);
+  VNECT_ASSIGN_OR_RETURN(auto landmarker, LoadHandModel(options, landmark_file, kHandInputSize));
   std::unique_ptr<HandLandmarker> models(
       new HandLandmarker(std::move(recrop), std::move(landmarker)));
-  VNECT_RETURN_IF_ERROR(models->ResolveOutputs());
+  VNECT_RETURN_IF_ERROR(models->ResolveOutputs(landmark_file));
   return models;
 }
 
@@ -97,16 +114,16 @@ HandLandmarker::HandLandmarker(std::unique_ptr<infer::Interpreter> recrop,
                                std::unique_ptr<infer::Interpreter> landmarker)
     : recrop_(std::move(recrop)), landmarker_(std::move(landmarker)) {}
 
-Status HandLandmarker::ResolveOutputs() {
+Status HandLandmarker::ResolveOutputs(const char* landmark_file) {
   VNECT_ASSIGN_OR_RETURN(recrop_keypoints_,
                          OutputOfSize(*recrop_, kRecropOutput, 4, kRecropModelFile));
   VNECT_ASSIGN_OR_RETURN(landmarks_, OutputOfSize(*landmarker_, kLandmarksOutput,
-                                                  kNumHandLandmarks * 3, kHandModelFile));
-  VNECT_ASSIGN_OR_RETURN(presence_, OutputOfSize(*landmarker_, kPresenceOutput, 1, kHandModelFile));
+                                                  kNumHandLandmarks * 3, landmark_file));
+  VNECT_ASSIGN_OR_RETURN(presence_, OutputOfSize(*landmarker_, kPresenceOutput, 1, landmark_file));
   VNECT_ASSIGN_OR_RETURN(handedness_,
-                         OutputOfSize(*landmarker_, kHandednessOutput, 1, kHandModelFile));
+                         OutputOfSize(*landmarker_, kHandednessOutput, 1, landmark_file));
   VNECT_ASSIGN_OR_RETURN(world_, OutputOfSize(*landmarker_, kWorldOutput, kNumHandLandmarks * 3,
-                                              kHandModelFile));
+                                              landmark_file));
   return OkStatus();
 }
 

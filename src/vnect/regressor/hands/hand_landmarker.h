@@ -2,6 +2,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,22 @@ namespace vnect::hands {
 
 using blazepose::Landmark;
 
-// Model files in the model folder (scripts/fetch_models.sh takes them out of @mediapipe/holistic).
+// Model files in the model folder (scripts/fetch_models.sh takes hand_recrop and the full hand
+// landmark network out of @mediapipe/holistic, the lite one out of @mediapipe/hands).
 inline constexpr char kRecropModelFile[] = "hand_recrop.tflite";
-inline constexpr char kHandModelFile[] = "hand_landmark_full.tflite";
+
+// Which hand landmark network runs: Holistic's (full), or MediaPipe Hands' model_complexity 0
+// (lite: the same inputs and outputs at about half the cost, landmarks a little off full's;
+// docs/hands.md says how far).
+enum class HandLandmarkModel { kLite, kFull };
+
+const char* HandLandmarkModelName(HandLandmarkModel model);  // "lite", "full".
+std::optional<HandLandmarkModel> HandLandmarkModelFromName(const std::string& name);
+const char* HandLandmarkModelFile(HandLandmarkModel model);  // "hand_landmark_<name>.tflite".
 
 struct HandModelOptions {
-  std::string model_dir;           // Folder with the two hand models.
+  std::string model_dir;           // Folder with the hand models.
+  HandLandmarkModel landmark_model = HandLandmarkModel::kFull;  // MediaPipe Holistic's.
   int num_threads = 1;             // Inference threads per network, >= 1.
   bool use_reference_ops = false;  // The engine's plain reference ops (slow; for tests).
 };
@@ -39,7 +50,7 @@ struct HandLandmarks {
 };
 
 // MediaPipe Holistic's two hand networks on the project's engine: hand_recrop (256 × 256 crop →
-// two keypoints that place the hand's region) and hand_landmark_full (224 × 224 crop → 21
+// two keypoints that place the hand's region) and the hand landmark network (224 × 224 crop → 21
 // landmarks, world landmarks, presence, handedness). Crops replicate the border and map pixels to
 // [0, 1], as MediaPipe's ImageToTensor. Thread-compatible.
 class HandLandmarker {
@@ -57,7 +68,7 @@ class HandLandmarker {
  private:
   HandLandmarker(std::unique_ptr<infer::Interpreter> recrop,
                  std::unique_ptr<infer::Interpreter> landmarker);
-  Status ResolveOutputs();
+  Status ResolveOutputs(const char* landmark_file);
 
   std::unique_ptr<infer::Interpreter> recrop_;
   std::unique_ptr<infer::Interpreter> landmarker_;

@@ -53,7 +53,8 @@ StatusOr<std::unique_ptr<HandTracker>> HandTracker::Create(const HandModelOption
     VNECT_ASSIGN_OR_RETURN(auto copy, HandLandmarker::Create(models));
     copies.push_back(std::move(copy));
   }
-  return std::unique_ptr<HandTracker>(new HandTracker(std::move(copies), options));
+  return std::unique_ptr<HandTracker>(
+      new HandTracker(std::move(copies), models.landmark_model, options));
 }
 
 StatusOr<std::vector<Hands>> HandTracker::Process(const cv::Mat& bgr,

@@ -75,6 +75,8 @@ class HandTracker {
   void KeepOnly(const std::vector<int>& present);
   void Reset() { previous_.clear(); }
 
+  HandLandmarkModel landmark_model() const { return landmark_model_; }
+
  private:
   // The previous frame's landmarks of one hand (normalised), if it was found.
   using PreviousHand = std::optional<std::array<Point2f, kNumHandLandmarks>>;
@@ -83,8 +85,8 @@ class HandTracker {
   };
 
   HandTracker(std::vector<std::unique_ptr<HandLandmarker>> models,
-              const HandTrackerOptions& options)
-      : models_(std::move(models)), options_(options) {}
+              HandLandmarkModel landmark_model, const HandTrackerOptions& options)
+      : models_(std::move(models)), landmark_model_(landmark_model), options_(options) {}
   // One side's path; touches only its own arguments and the options, so every hand of a frame
   // may run at once (on a worker's own `models`).
   StatusOr<std::optional<HandObservation>> ProcessSide(const cv::Mat& bgr,
@@ -94,6 +96,7 @@ class HandTracker {
                                                        HandStep& step) const;
 
   std::vector<std::unique_ptr<HandLandmarker>> models_;  // One copy per worker.
+  HandLandmarkModel landmark_model_;
   HandTrackerOptions options_;
   std::map<int, PreviousHands> previous_;  // By track id.
 };

@@ -1,6 +1,6 @@
-// Cost of each hand network (hand_recrop, hand_landmark_full) on a real hand region, and of the
-// whole hand path for one person (both hands: two of each network plus the regions; the sides one
-// after the other or at once), on the photo standing_white_bg.jpg, 1 and 2 threads.
+// Cost of each hand network (hand_recrop, hand_landmark_full and _lite) on a real hand region, and
+// of the whole hand path for one person (both hands: two of each network plus the regions; the
+// sides one after the other or at once), on the photo standing_white_bg.jpg, 1 and 2 threads.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -38,10 +38,11 @@ const std::vector<NetworkLandmark>& Body() {
   return body;
 }
 
-HandModelOptions Models(int threads) {
+HandModelOptions Models(int threads, HandLandmarkModel model = HandLandmarkModel::kFull) {
   HandModelOptions options;
   options.model_dir = VNECT_MODEL_DIR;
   options.num_threads = threads;
+  options.landmark_model = model;
   return options;
 }
 
@@ -67,8 +68,8 @@ void BM_HandRecrop(benchmark::State& state) {
   }
 }
 
-void BM_HandLandmarkFull(benchmark::State& state) {
-  auto models = HandLandmarker::Create(Models(state.range(0)));
+void BM_HandLandmark(benchmark::State& state, HandLandmarkModel model) {
+  auto models = HandLandmarker::Create(Models(state.range(0), model));
   CHECK(models.ok()) << models.status().ToString();
   auto keypoints = (*models)->Recrop(Photo(), LeftRoiFromPose());
   CHECK(keypoints.ok());
@@ -97,7 +98,14 @@ void BM_HandPathOnePerson(benchmark::State& state) {
 }
 
 BENCHMARK(BM_HandRecrop)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HandLandmarkFull)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HandLandmark, full, HandLandmarkModel::kFull)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HandLandmark, lite, HandLandmarkModel::kLite)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandPathOnePerson)
     ->Args({1, 1})
     ->Args({1, 2})

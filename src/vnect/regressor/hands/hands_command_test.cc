@@ -103,6 +103,52 @@ TEST(VnectHands, MissingHandModelIsAnErrorNamingTheFile) {
   EXPECT_EQ(body.exit_code, 0) << body.output;
 }
 
+// --hand-model lite: MediaPipe Hands' lighter network in the same path, named in the summary;
+// its file missing is an error naming it; the flag means nothing without --hands, and only lite
+// and full are networks.
+TEST(VnectRunHands, LiteHandModelOnRequest) {
+  const fs::path dir = TempDir("lite");
+  const std::string input = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
+  const CommandResult r = RunCommand(kVnect + " run --input " + input +
+                                     " --max-frames 10 --hands --hand-model lite --json " +
+                                     (dir / "lite.jsonl").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("+hands-lite"), std::string::npos) << r.output;
+  std::ifstream lines(dir / "lite.jsonl");
+  std::string line;
+  int found = 0;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    for (const char* side : {"left", "right"}) {
+      const nlohmann::json& hand = j["hands"][side];
+      if (hand.is_object() && hand.at("tracked").get<bool>()) ++found;
+    }
+  }
+  EXPECT_GT(found, 10);
+
+  const fs::path models = dir / "models";
+  fs::create_directories(models);
+  for (const char* file : {"pose_detection.tflite", "pose_landmark_full.tflite",
+                           "hand_recrop.tflite", "hand_landmark_full.tflite"}) {
+    fs::copy_file(fs::path(VNECT_MODEL_DIR) / file, models / file);
+  }
+  const CommandResult missing = RunCommand(kVnect + " run --input " + input +
+                                           " --max-frames 3 --hands --hand-model lite " +
+                                           "--model-dir " + models.string());
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("hand_landmark_lite.tflite"), std::string::npos)
+      << missing.output;
+
+  const CommandResult without_hands =
+      RunCommand(kVnect + " run --input " + input + " --max-frames 3 --hand-model lite");
+  EXPECT_NE(without_hands.exit_code, 0);
+  EXPECT_NE(without_hands.output.find("--hands"), std::string::npos) << without_hands.output;
+  const CommandResult unknown =
+      RunCommand(kVnect + " run --input " + input + " --max-frames 3 --hands --hand-model tiny");
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("tiny"), std::string::npos) << unknown.output;
+}
+
 TEST(VnectRunHands, PoseLinesCarryTheHandsOnlyWithTheFlag) {
   const fs::path dir = TempDir("run");
   const std::string input = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";

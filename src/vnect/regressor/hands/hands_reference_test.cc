@@ -41,9 +41,11 @@ std::unique_ptr<blazepose::BlazePoseRegressor> MakeBody(bool tracking) {
   return body.ok() ? std::move(body).value() : nullptr;
 }
 
-std::unique_ptr<HandTracker> MakeTracker(bool tracking) {
+std::unique_ptr<HandTracker> MakeTracker(bool tracking,
+                                         HandLandmarkModel model = HandLandmarkModel::kFull) {
   HandModelOptions models;
   models.model_dir = VNECT_MODEL_DIR;
+  models.landmark_model = model;
   HandTrackerOptions options;
   options.tracking = tracking;
   auto tracker = HandTracker::Create(models, options);
@@ -205,6 +207,48 @@ TEST(HandsReference, VideoTrackingMatchesMediaPipeHolistic) {
   tally.Print("video");
 }
 
+// The lite hand landmark network against MediaPipe Holistic's (full) on the same video: not the
+// same network, so not the same numbers, but the same hands found and their landmarks near.
+TEST(HandsReference, LiteHandModelStaysNearMediaPipeHolistic) {
+  auto body = MakeBody(/*tracking=*/true);
+  auto tracker = MakeTracker(/*tracking=*/true, HandLandmarkModel::kLite);
+  ASSERT_NE(body, nullptr);
+  ASSERT_NE(tracker, nullptr);
+  FfmpegFrames frames(kVideo, 960, 540);
+  cv::Mat frame;
+  Tally tally;
+  int compared = 0, only_lite = 0, only_full = 0;
+  for (int index = 0; index <= 205 && frames.Read(&frame); ++index) {
+    if (index % 5 != 0) continue;
+    const ReferenceFrame ref = ReadReference(VideoFile(index));
+    auto people = body->Process(frame, ref.timestamp_ms * 1000);
+    ASSERT_TRUE(people.ok()) << people.status().ToString();
+    ASSERT_EQ(people->size(), 1u) << index;
+    auto hands = tracker->Process(frame, people->front().track_id, people->front().landmarks);
+    ASSERT_TRUE(hands.ok()) << hands.status().ToString();
+    for (const auto& [ours, theirs] : {std::pair{&hands->left, &ref.left_hand},
+                                       std::pair{&hands->right, &ref.right_hand}}) {
+      const bool found = ours->has_value() && (*ours)->tracked;
+      only_lite += found && theirs->landmarks.empty();
+      only_full += !found && !theirs->landmarks.empty();
+      if (found && !theirs->landmarks.empty()) tally.Add(HandErrors(**ours, *theirs));
+    }
+    ++compared;
+  }
+  ASSERT_EQ(compared, 42) << "could not decode the video with ffmpeg (scripts/setup.sh installs it)";
+  tally.Print("video, lite hand network against Holistic's full");
+  std::sort(tally.medians.begin(), tally.medians.end());
+  std::printf("found by the lite network only: %d, by Holistic's only: %d\n", only_lite,
+              only_full);
+  // Measured 2026-12-25: 62 hands both found, 5 found only by lite and 7 only by Holistic of the
+  // 84 hand slots; per-hand median error 1.11 px (median), 9.8 px (largest); worst landmark 15.9 px.
+  EXPECT_LE(only_lite, 8);
+  EXPECT_LE(only_full, 10);
+  ASSERT_GE(tally.hands, 55);
+  EXPECT_LE(tally.medians[tally.medians.size() / 2], 1.5);
+  EXPECT_LE(tally.medians.back(), 12.0);
+}
+
 // The decorator fills every person's hands and keeps the body's result otherwise.
 TEST(HandsRegressor, AddsHandsToTheBodyRegressorsPeople) {
   const cv::Mat image = cv::imread(std::string(VNECT_DATA_DIR) + "/images/standing_white_bg.jpg");
@@ -280,13 +324,18 @@ TEST(HandTracker, RefusesABodyWithoutBlazePosesLandmarks) {
   EXPECT_NE(hands.status().message().find("33"), std::string::npos) << hands.status().ToString();
 }
 
-// A missing or corrupt hand model is an error at load that names the file.
-TEST(HandLandmarker, MissingOrCorruptModelNamesTheFile) {
+// A missing or corrupt hand model is an error at load that names the file, for either hand
+// landmark network.
+class HandModelFiles : public ::testing::TestWithParam<HandLandmarkModel> {};
+
+TEST_P(HandModelFiles, MissingOrCorruptModelNamesTheFile) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "hand_models";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   HandModelOptions options;
   options.model_dir = dir.string();
+  options.landmark_model = GetParam();
+  const std::string hand_file = HandLandmarkModelFile(GetParam());
   auto missing = HandLandmarker::Create(options);
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.status().code(), StatusCode::kNotFound);
@@ -298,30 +347,33 @@ TEST(HandLandmarker, MissingOrCorruptModelNamesTheFile) {
                              dir / kRecropModelFile);
   auto second_missing = HandLandmarker::Create(options);
   ASSERT_FALSE(second_missing.ok());
-  EXPECT_NE(second_missing.status().message().find(kHandModelFile), std::string::npos)
+  EXPECT_NE(second_missing.status().message().find(hand_file), std::string::npos)
       << second_missing.status().ToString();
 
   // The real model cut short: a truncated download.
-  std::ifstream real(std::filesystem::path(VNECT_MODEL_DIR) / kHandModelFile, std::ios::binary);
+  std::ifstream real(std::filesystem::path(VNECT_MODEL_DIR) / hand_file, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(real)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 100000u);
-  std::ofstream(dir / kHandModelFile, std::ios::binary) << bytes.substr(0, 100000);
+  std::ofstream(dir / hand_file, std::ios::binary) << bytes.substr(0, 100000);
   auto corrupt = HandLandmarker::Create(options);
   ASSERT_FALSE(corrupt.ok());
   EXPECT_EQ(corrupt.status().code(), StatusCode::kDataLoss) << corrupt.status().ToString();
-  EXPECT_NE(corrupt.status().message().find(kHandModelFile), std::string::npos)
+  EXPECT_NE(corrupt.status().message().find(hand_file), std::string::npos)
       << corrupt.status().ToString();
 
   // Another model in its place (the pose detector takes a 224 × 224 image too, but has other
   // outputs).
   std::filesystem::copy_file(std::filesystem::path(VNECT_MODEL_DIR) / "pose_detection.tflite",
-                             dir / kHandModelFile,
-                             std::filesystem::copy_options::overwrite_existing);
+                             dir / hand_file, std::filesystem::copy_options::overwrite_existing);
   auto wrong = HandLandmarker::Create(options);
   ASSERT_FALSE(wrong.ok());
-  EXPECT_NE(wrong.status().message().find(kHandModelFile), std::string::npos)
+  EXPECT_NE(wrong.status().message().find(hand_file), std::string::npos)
       << wrong.status().ToString();
 }
+
+INSTANTIATE_TEST_SUITE_P(LiteAndFull, HandModelFiles,
+                         ::testing::Values(HandLandmarkModel::kLite, HandLandmarkModel::kFull),
+                         [](const auto& info) { return HandLandmarkModelName(info.param); });
 
 }  // namespace
 }  // namespace vnect::hands

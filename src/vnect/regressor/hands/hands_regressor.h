@@ -31,7 +31,11 @@ class HandsRegressor : public PoseRegressor {
   Status Refine(const cv::Mat& bgr_image, int64_t timestamp_us,
                 std::vector<PersonEstimate>& people, ParallelRunner& runner) override;
   void Reset() override;
-  std::string name() const override { return body_->name() + "+hands"; }
+  // "+hands" for Holistic's hand network, "+hands-lite" for the lite one.
+  std::string name() const override {
+    return body_->name() +
+           (tracker_->landmark_model() == HandLandmarkModel::kLite ? "+hands-lite" : "+hands");
+  }
   std::optional<int64_t> last_hands_us() const override { return last_hands_us_; }
 
  private:
