@@ -35,7 +35,7 @@ vnect_script_test(fingers_fit fingers_fit_test.sh 300
 # Blender 3.4's BVH importer takes what `vnect fit --bvh` and `vnect run --bvh` write.
 vnect_script_test(bvh_blender_import bvh_blender_test.sh 300
   $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
-# In Blender, `vnect run --lock-feet`'s BVH of the shared video stands on the grid.
+# In Blender, `vnect run`'s BVH of the shared video (feet locked) stands on the grid.
 vnect_script_test(run_bvh_floor_blender run_bvh_floor_blender_test.sh 300
   $<TARGET_FILE:vnect> ${VNECT_DATA_DIR} ${CMAKE_SOURCE_DIR})
 # The live viewer page in headless Chromium draws what `vnect run --websocket` serves.

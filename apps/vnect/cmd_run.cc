@@ -139,8 +139,8 @@ int RunRun(int argc, char** argv) {
   app.add_option("--camera-pitch-deg", options.camera_pitch_deg,
                  "the camera's downward pitch, degrees (0 = level)");
   app.add_flag("--lock-feet,!--no-lock-feet", options.lock_feet,
-               "hold planted feet on the floor (feet on the grid, at some leg jitter); "
-               "--no-lock-feet: leave them where the filters put them");
+               "hold planted feet on the floor (the default: feet on the grid, at a little leg "
+               "jitter); --no-lock-feet: leave them where the filters put them");
   app.add_option("--overlay", options.outputs.overlay_path,
                  "write a video with the 2D skeleton and a 3D view here (.mp4, .avi, .mkv)");
   app.add_flag("--display", options.outputs.display, "show the overlay live in a window");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <ceres/manifold.h>
+
 namespace vnect::fitting {
 
 Status FootLockSolverOptions::Validate() const {
@@ -32,6 +34,21 @@ ceres::Problem::Options ProblemOptions() {
   options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   options.enable_fast_removal = false;
   return options;
+}
+
+// The entries of x that are not a leg's: the root's position, and the rotation of every joint
+// that moves no foot point or that also moves the neck (the pelvis, the spine).
+std::vector<int> AllButTheLegs(const PoseModel& model) {
+  const SkeletonTopology& topology = model.skeleton().topology();
+  std::vector<int> fixed = {0, 1, 2};
+  for (int i = 0; i < model.num_rotated_joints(); ++i) {
+    const int joint = model.RotatedJoint(i);
+    const bool moves_a_foot = std::any_of(kFootJoints.begin(), kFootJoints.end(),
+                                          [&](Joint foot) { return topology.IsAncestor(joint, foot); });
+    if (moves_a_foot && !topology.IsAncestor(joint, kNeck)) continue;
+    for (int k = 0; k < 3; ++k) fixed.push_back(3 + 3 * i + k);
+  }
+  return fixed;
 }
 
 }  // namespace
@@ -65,6 +82,10 @@ FootLockSolver::FootLockSolver(const Skeleton& skeleton, const FootLockSolverOpt
   }
   root_cost_ = std::make_unique<RootPriorCost>(model_, &target_.root_prior_mm, options.root_sigma_mm);
   problem_.AddResidualBlock(root_cost_.get(), nullptr, x_.data());
+  if (options.legs_only) {
+    problem_.SetManifold(x_.data(),
+                         new ceres::SubsetManifold(model_.num_params(), AllButTheLegs(model_)));
+  }
   solver_options_.minimizer_type = ceres::TRUST_REGION;
   solver_options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   solver_options_.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;

@@ -36,6 +36,12 @@ struct FootLockSolverOptions {
   // the image measures only through the person's size, so planted feet set it; firmer across
   // the image, where the keypoints pin the root. mm, > 0.
   Eigen::Vector3d root_sigma_mm{2.0, 2.0, 50.0};
+  // Only the legs move (`vnect run`): the root's position and rotation and every joint above the
+  // hips keep the filtered values, so holding a foot bends its leg and nothing else. With the
+  // whole body free, the solve turned the pelvis and the spine in depth, along the rays E_ray
+  // leaves free, to help the feet reach their anchors: the upper body's jitter doubled (taiji:
+  // neck 9 → 20, spine 10 → 29 mm/frame²). Off (`vnect fit`): the root follows the feet.
+  bool legs_only = false;
   // Levenberg–Marquardt iterations; > 0. The start (the filtered pose) is close: the terms move
   // a foot by centimetres.
   int max_iterations = 3;

@@ -202,5 +202,33 @@ TEST_F(GroundingStageTest, RayAnchorsPutTheFootOnTheFloorWhereTheImageSeesIt) {
   }
 }
 
+// legs_only (`vnect run`): holding a foot bends its leg and nothing else. The filtered person
+// sinks 30 mm into the floor: the held toes come up onto it, while the root and every joint above
+// the hips stay exactly where the filters put them, and the hips too (their place is the root's
+// and the pelvis's).
+TEST_F(GroundingStageTest, LegsOnlyLeavesEverythingAboveTheLegsAsFiltered) {
+  GroundingOptions options = StiffRoot(floor_);
+  options.anchors_on_rays = true;
+  options.solver.ray_weight = 100.0;
+  options.solver.legs_only = true;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  const Eigen::Vector3d root = kRoot + Eigen::Vector3d(0.0, 30.0, 0.0);
+  const JointPositions filtered = ForwardKinematics(skeleton_, IdentityRotations(), root);
+  GroundedPose pose;
+  for (int frame = 0; frame < 20; ++frame) {
+    pose = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+  }
+  ASSERT_TRUE(pose.contacts[1] && pose.contacts[3]);
+  EXPECT_EQ(pose.root_mm, root);
+  for (Joint joint : {kPelvis, kSpine, kNeck, kHead, kHeadTop, kRightShoulder, kLeftWrist,
+                      kRightHip, kLeftHip}) {
+    EXPECT_LT((pose.joints_3d_global_mm[joint] - filtered[joint]).norm(), 1e-9) << joint;
+  }
+  for (Joint toe : {kRightToe, kLeftToe}) {
+    EXPECT_GT(floor_.HeightMm(pose.joints_3d_global_mm[toe]), -3.0) << toe;
+    EXPECT_NEAR(floor_.HeightMm(filtered[toe]), -30.0, 1e-6);
+  }
+}
+
 }  // namespace
 }  // namespace vnect::fitting

@@ -12,18 +12,24 @@ StatusOr<Smoothing> ParseSmoothing(const std::string& name) {
 
 SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   SkeletonTrackerOptions options;
-  // Feet are not locked unless asked (`vnect run --lock-feet`): the locks put the feet on the
-  // floor but bend the legs each frame, which costs all joints' jitter and the fit's distance to
-  // the keypoints (docs/fitting.md, "Grounding"). When asked, the root stays where the filters put
-  // it (σ 0.1 mm instead of `vnect fit`'s loose depth, no correction carried over: a loose root
-  // took every frame's leg noise, root jitter 13.9 vs 3.46 mm/frame² on the shared video), and a
-  // held foot is put on the floor along its viewing ray, where the image sees it.
-  options.grounding.lock_feet = false;
+  // Planted feet are held on the floor by the legs alone (docs/fitting.md, "Grounding", "Foot
+  // locks in `vnect run`"): the root and everything above the hips stay where the filters put
+  // them (a loose root took every frame's leg noise, root jitter 13.9 vs 3.46 mm/frame² on the
+  // shared video; a free pelvis and spine turned in depth, the upper body's jitter doubled on
+  // taiji), nothing is carried over, a held foot is put on the floor along its viewing ray (where
+  // the image sees it), and every joint stays on its own ray (the legs bend in depth, not across
+  // the image). ω_lock 10, not `vnect fit`'s 100: a held foot still gives a little to its leg, so
+  // a straight knee does not swing with each frame's hip noise (knee jitter, shared video: 14 at
+  // 100, all joints 8.00 vs 8.85 mm/frame²; taiji 19.4 vs 20.0, unlocked 19.5), at 96 vs 98 % of
+  // taiji's BVH frames on the grid.
   options.grounding.solver.root_sigma_mm = Eigen::Vector3d::Constant(0.1);
+  options.grounding.solver.legs_only = true;
+  options.grounding.solver.lock_weight = 10.0;
   options.grounding.feet_set_depth = false;
   options.grounding.anchors_on_rays = true;
   options.grounding.ray_anchor_follow_s = 0.1;
   options.grounding.solver.ray_weight = 100.0;
+  options.grounding.solver.legs_only = true;
   // The floor's tilt held to its first estimate unless the planted toes spread over more than
   // about 0.85 m (ground_plane_estimator.h): the normal moved up to 8° after "estimated" on the
   // shared videos, < 1.4° with this (docs/fitting.md, "Grounding"). Held, it can be estimated

@@ -39,8 +39,9 @@ struct RunJobOptions {
   // one estimated from the feet. Both or neither.
   std::optional<double> camera_height_mm;
   std::optional<double> camera_pitch_deg;
-  // Hold planted feet on the floor with the foot-lock solve (--lock-feet; cnn_tracker_options.cc).
-  bool lock_feet = false;
+  // Hold planted feet on the floor with the foot-lock solve (--no-lock-feet turns it off;
+  // cnn_tracker_options.cc).
+  bool lock_feet = true;
   // Bone lengths averaged over this many first tracked frames; 0 = default proportions.
   int calibration_frames = 0;
   // Steadiness against latency of the back end's filters (cnn_tracker_options.h).
