@@ -60,8 +60,9 @@ Hands SyntheticHands(const Observation& o, const PinholeCamera& camera, double c
 
 // One iteration = one frame through SkeletonTracker::Process, cycling through the clip (the
 // tracker is reset at the end of the clip, so a re-initialisation is included once per cycle).
-// Arguments: LM iterations; grounding (the floor, contacts and the foot-lock solve) on or off;
-// hands (both hands' fingers fitted) on or off.
+// Arguments: LM iterations; grounding (the floor, contacts and the foot-lock solve): 0 off, 1 as
+// `vnect fit` locks feet, 2 with the solve moving the legs only at ω_lock 10 (`vnect run`'s,
+// pipeline/cnn_tracker_options.cc); hands (both hands' fingers fitted) on or off.
 void BM_SkeletonTrackerProcess(benchmark::State& state) {
   static const std::vector<Observation> with_hands = [] {
     std::vector<Observation> observations = Sequence().observations;
@@ -78,6 +79,8 @@ void BM_SkeletonTrackerProcess(benchmark::State& state) {
   options.camera = sequence.camera;
   options.fitter.max_iterations = static_cast<int>(state.range(0));
   options.grounding.enabled = state.range(1) != 0;
+  options.grounding.solver.legs_only = state.range(1) == 2;
+  if (options.grounding.solver.legs_only) options.grounding.solver.lock_weight = 10.0;
   options.hands.enabled = hands;
   auto tracker = SkeletonTracker::Create(options).value();
   size_t i = 0;
@@ -92,7 +95,7 @@ void BM_SkeletonTrackerProcess(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SkeletonTrackerProcess)
-    ->ArgsProduct({{5, 10}, {0, 1}, {0, 1}})
+    ->ArgsProduct({{5, 10}, {0, 1, 2}, {0, 1}})
     ->ArgNames({"iterations", "grounding", "hands"})
     ->Unit(benchmark::kMicrosecond);
 
