@@ -195,12 +195,20 @@ void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor
       }
       continue;
     }
+    const bool resumes = lock.releasing;
     lock.releasing = false;
     // On the floor at the point's standing height, under where the filtered foot is.
     const Eigen::Vector3d on_floor =
         point - (floor.HeightMm(point) - standing_height_mm_[i]) * floor.normal;
     if (!lock.active) {
       lock.active = true;
+      if (resumes && options_.anchors_on_rays) {
+        // The contact is back before the release ended: hold the point from where it was
+        // published, fully, instead of dropping it to the filtered foot and drawing it in again.
+        lock.anchor = last_published_[kFootJoints[i]];
+        lock.frames = 1;
+        lock.held_s = options_.blend_in_s;
+      }
     } else {
       lock.held_s += dt_s;
     }

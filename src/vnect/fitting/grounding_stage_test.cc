@@ -230,5 +230,40 @@ TEST_F(GroundingStageTest, LegsOnlyLeavesEverythingAboveTheLegsAsFiltered) {
   }
 }
 
+// A contact that comes back while its release is still gliding resumes where the point was
+// published, fully held: it is not dropped to the filtered foot and drawn in again (a foot whose
+// contact flickers would otherwise jump each time; without this the toe below moved 25 mm in the
+// frame the contact came back). The filtered person stands 20 mm above the floor, so the lock
+// holds the toe on the floor along its ray; for two frames the filtered body rises 100 mm (the
+// contacts end), then comes back.
+TEST_F(GroundingStageTest, AContactBackDuringItsReleaseResumesWithoutAJump) {
+  GroundingOptions options = StiffRoot(floor_);
+  options.anchors_on_rays = true;
+  options.solver.ray_weight = 100.0;
+  options.solver.legs_only = true;
+  options.solver.lock_weight = 10.0;
+  // Speeds are not what this is about: let the contacts follow the heights.
+  options.contacts.on_speed_mm_per_s = 1e5;
+  options.contacts.off_speed_mm_per_s = 2e5;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  int released = 0, resumed_frames = 0;
+  Eigen::Vector3d held_toe = Eigen::Vector3d::Zero();
+  for (int frame = 0; frame < 40; ++frame) {
+    const double lift_mm = frame == 20 || frame == 21 ? 100.0 : 20.0;
+    const Eigen::Vector3d root = kRoot + Eigen::Vector3d(0.0, -lift_mm, 0.0);
+    const GroundedPose pose = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+    const Eigen::Vector3d toe = pose.joints_3d_global_mm[kRightToe];
+    if (frame == 19) held_toe = toe;
+    if (frame == 20) released += !pose.contacts[1];
+    if (frame < 22 || frame > 26) continue;
+    ASSERT_TRUE(pose.contacts[1]) << frame;
+    ++resumed_frames;
+    // Held where it was held before the lift, not drawn in again from the filtered toe.
+    EXPECT_LT((toe - held_toe).norm(), 1.0) << frame;
+  }
+  EXPECT_EQ(released, 1);
+  EXPECT_EQ(resumed_frames, 5);
+}
+
 }  // namespace
 }  // namespace vnect::fitting
