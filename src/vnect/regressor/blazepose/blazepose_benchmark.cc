@@ -134,6 +134,20 @@ void BM_DetectorPrePost(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectorPrePost)->Unit(benchmark::kMicrosecond);
 
+// The rotated 256 × 256 crop alone (frame 0's region, MediaPipe's), the share of
+// BM_LandmarkPrePost that every network input of the body and hand paths pays.
+void BM_RotatedCrop(benchmark::State& state) {
+  const cv::Mat& frame = VideoFrame();
+  const NormalizedRect roi{0.516f, 0.499f, 0.583f, 1.036f, 0.049f};
+  std::vector<float> input(256 * 256 * 3);
+  for (auto _ : state) {
+    ImageToTensor(frame, ToPixels(roi, frame.cols, frame.rows),
+                  {256, 256, 0.0f, 1.0f, BorderMode::kReplicate}, input.data());
+    benchmark::DoNotOptimize(input.data());
+  }
+}
+BENCHMARK(BM_RotatedCrop)->Unit(benchmark::kMicrosecond);
+
 // A tracking frame's share without the network: the rotated 256 crop, landmark decoding +
 // heatmap refinement + projection + world rotation on the landmark model's real outputs, the
 // aux smoothing and next region, and the 33 → 21 mapping.

@@ -8,6 +8,10 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define VNECT_IMAGE_TO_TENSOR_AVX2 1
+#endif
 
 namespace vnect::blazepose {
 
@@ -59,6 +63,85 @@ inline void SampleSse2(const uint8_t* p00, size_t step, __m128 ax, __m128 ay, __
 template <int kLane>
 inline __m128 Broadcast(__m128 v) {
   return _mm_shuffle_ps(v, v, _MM_SHUFFLE(kLane, kLane, kLane, kLane));
+}
+#endif
+
+#if defined(VNECT_IMAGE_TO_TENSOR_AVX2)
+// The affine map and value mapping of one ImageToTensor call, as the row loops need them.
+struct CropMap {
+  float m00, m10, inv_out_w, alpha, beta;
+  int width, height;
+  const uint8_t* data;
+  size_t step;
+};
+
+// Byte `shift / 8` of each 32-bit lane as a float.
+__attribute__((target("avx2"))) inline __m256 ByteToFloats(__m256i words, int shift) {
+  return _mm256_cvtepi32_ps(
+      _mm256_and_si256(_mm256_srli_epi32(words, shift), _mm256_set1_epi32(0xff)));
+}
+
+// Eight tensor pixels of one row at once, from column i on, if all eight lie in the interior
+// away from the last two columns; returns false (nothing written) otherwise. Each lane does the
+// scalar sample's float operations in its order (top, bottom, then between them; only AVX2, so no
+// fused multiply-add), so the values are the same bit for bit. The 2 × 2 neighbourhood of each
+// pixel is four 32-bit gathers: B, G, R and the next pixel's B, whose byte is not used (the
+// interior test keeps it inside the row).
+__attribute__((target("avx2"))) bool EightInterior(const CropMap& map, int i, float row_x,
+                                                   float row_y, float* out) {
+  const __m256 half = _mm256_set1_ps(0.5f);
+  const __m256 u = _mm256_mul_ps(
+      _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(i),
+                                                        _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7))),
+                    half),
+      _mm256_set1_ps(map.inv_out_w));
+  const __m256 x = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(map.m00), u), _mm256_set1_ps(row_x));
+  const __m256 y = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(map.m10), u), _mm256_set1_ps(row_y));
+  const __m256 inside = _mm256_and_ps(
+      _mm256_and_ps(_mm256_cmp_ps(x, half, _CMP_GE_OQ),
+                    _mm256_cmp_ps(x, _mm256_set1_ps(map.width - 1.5f), _CMP_LT_OQ)),
+      _mm256_and_ps(_mm256_cmp_ps(y, half, _CMP_GE_OQ),
+                    _mm256_cmp_ps(y, _mm256_set1_ps(map.height - 0.5f), _CMP_LT_OQ)));
+  if (_mm256_movemask_ps(inside) != 0xff) return false;
+  const __m256 fx = _mm256_sub_ps(x, half), fy = _mm256_sub_ps(y, half);
+  const __m256i x0 = _mm256_cvttps_epi32(fx), y0 = _mm256_cvttps_epi32(fy);
+  const __m256 ax = _mm256_sub_ps(fx, _mm256_cvtepi32_ps(x0));
+  const __m256 ay = _mm256_sub_ps(fy, _mm256_cvtepi32_ps(y0));
+  const __m256i step = _mm256_set1_epi32(static_cast<int>(map.step));
+  const __m256i p00 =
+      _mm256_add_epi32(_mm256_mullo_epi32(y0, step), _mm256_mullo_epi32(x0, _mm256_set1_epi32(3)));
+  const __m256i p01 = _mm256_add_epi32(p00, _mm256_set1_epi32(3));
+  const __m256i p10 = _mm256_add_epi32(p00, step);
+  const __m256i p11 = _mm256_add_epi32(p10, _mm256_set1_epi32(3));
+  const int* base = reinterpret_cast<const int*>(map.data);
+  const __m256i w00 = _mm256_i32gather_epi32(base, p00, 1);
+  const __m256i w01 = _mm256_i32gather_epi32(base, p01, 1);
+  const __m256i w10 = _mm256_i32gather_epi32(base, p10, 1);
+  const __m256i w11 = _mm256_i32gather_epi32(base, p11, 1);
+  const __m256 alpha = _mm256_set1_ps(map.alpha), beta = _mm256_set1_ps(map.beta);
+  alignas(32) float rgb[3][8];
+  for (int ch = 0; ch < 3; ++ch) {  // ch counts RGB; the bytes are BGR.
+    const int shift = 8 * (2 - ch);
+    const __m256 q00 = ByteToFloats(w00, shift), q01 = ByteToFloats(w01, shift);
+    const __m256 q10 = ByteToFloats(w10, shift), q11 = ByteToFloats(w11, shift);
+    const __m256 top = _mm256_add_ps(q00, _mm256_mul_ps(ax, _mm256_sub_ps(q01, q00)));
+    const __m256 bottom = _mm256_add_ps(q10, _mm256_mul_ps(ax, _mm256_sub_ps(q11, q10)));
+    _mm256_store_ps(rgb[ch], _mm256_add_ps(
+        _mm256_mul_ps(_mm256_add_ps(top, _mm256_mul_ps(ay, _mm256_sub_ps(bottom, top))), alpha),
+        beta));
+  }
+  for (int k = 0; k < 8; ++k) {
+    out[3 * k] = rgb[0][k];
+    out[3 * k + 1] = rgb[1][k];
+    out[3 * k + 2] = rgb[2][k];
+  }
+  return true;
+}
+
+// Whether this CPU runs EightInterior (checked once).
+bool HasAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
 }
 #endif
 
@@ -135,6 +218,10 @@ void ImageToTensor(const cv::Mat& bgr, const RotatedRect& roi,
   const __m128 x_limit = _mm_set1_ps(width - 1.5f), y_limit = _mm_set1_ps(height - 0.5f);
   const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
 #endif
+#if defined(VNECT_IMAGE_TO_TENSOR_AVX2)
+  const bool avx2 = HasAvx2();
+  const CropMap map{m00, m10, inv_out_w, alpha, beta, width, height, data, step};
+#endif
   for (int j = 0; j < out_h; ++j) {
     const float v = (j + 0.5f) / out_h;
     const float row_x = m01 * v + t0;
@@ -144,6 +231,14 @@ void ImageToTensor(const cv::Mat& bgr, const RotatedRect& roi,
 #if defined(__SSE2__)
     const __m128 row_x_v = _mm_set1_ps(row_x), row_y_v = _mm_set1_ps(row_y);
     for (; i + 4 <= out_w; i += 4, out += 12) {
+#if defined(VNECT_IMAGE_TO_TENSOR_AVX2)
+      // Eight interior pixels at once where the CPU can; any other group goes on four-wide.
+      if (avx2 && i + 8 <= out_w && EightInterior(map, i, row_x, row_y, out)) {
+        i += 4;  // The loop's step adds the other four.
+        out += 12;
+        continue;
+      }
+#endif
       const __m128 u = _mm_mul_ps(
           _mm_add_ps(_mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(i), lanes)), half), inv_out_w_v);
       const __m128 x = _mm_add_ps(_mm_mul_ps(m00_v, u), row_x_v);

@@ -162,6 +162,62 @@ TEST(ImageToTensor, RotatedCropMatchesADirectBilinearSample) {
   }
 }
 
+// The scalar sample of ImageToTensor, operation for operation in float: every vectorised path
+// (SSE2 four pixels at a time, AVX2 eight) must give exactly these values, interior and edge.
+float ScalarSample(const cv::Mat& image, const RotatedRect& roi, int out_w, int out_h, int i,
+                   int j, int ch, float alpha, float beta) {
+  const float c = std::cos(roi.rotation), s = std::sin(roi.rotation);
+  const float m00 = roi.width * c, m01 = -roi.height * s;
+  const float m10 = roi.width * s, m11 = roi.height * c;
+  const float t0 = -0.5f * roi.width * c + 0.5f * roi.height * s + roi.center_x;
+  const float t1 = -0.5f * roi.height * c - 0.5f * roi.width * s + roi.center_y;
+  const float v = (j + 0.5f) / out_h;
+  const float u = (i + 0.5f) * (1.0f / out_w);
+  const float x = m00 * u + (m01 * v + t0), y = m10 * u + (m11 * v + t1);
+  const float fx = std::clamp(x - 0.5f, 0.0f, static_cast<float>(image.cols - 1));
+  const float fy = std::clamp(y - 0.5f, 0.0f, static_cast<float>(image.rows - 1));
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  const int x1 = std::min(x0 + 1, image.cols - 1), y1 = std::min(y0 + 1, image.rows - 1);
+  const float ax = fx - x0, ay = fy - y0;
+  const int k = 2 - ch;
+  const auto at = [&](int yy, int xx) { return image.at<cv::Vec3b>(yy, xx)[k]; };
+  const float top = at(y0, x0) + ax * (at(y0, x1) - at(y0, x0));
+  const float bottom = at(y1, x0) + ax * (at(y1, x1) - at(y1, x0));
+  return (top + ay * (bottom - top)) * alpha + beta;
+}
+
+TEST(ImageToTensor, EveryPathGivesTheScalarValuesBitForBit) {
+  cv::Mat image(123, 171, CV_8UC3);
+  std::mt19937 random(3);
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols * 3; ++x) image.ptr<uint8_t>(y)[x] = random() & 0xff;
+  }
+  std::uniform_real_distribution<float> centre_x(-20.0f, 190.0f), centre_y(-20.0f, 140.0f),
+      size(10.0f, 160.0f), angle(-3.2f, 3.2f);
+  TensorTransformOptions options;  // The networks' mapping to [0, 1].
+  options.output_width = 37;       // Not a multiple of 4 or 8: every path, and the rest.
+  options.output_height = 29;
+  const float alpha = (options.range_max - options.range_min) / 255.0f;
+  int mismatches = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const RotatedRect roi{centre_x(random), centre_y(random), size(random), size(random),
+                          trial % 4 == 0 ? 0.0f : angle(random)};
+    std::vector<float> tensor(options.output_width * options.output_height * 3);
+    ImageToTensor(image, roi, options, tensor.data());
+    for (int j = 0; j < options.output_height; ++j) {
+      for (int i = 0; i < options.output_width; ++i) {
+        for (int ch = 0; ch < 3; ++ch) {
+          const float expected = ScalarSample(image, roi, options.output_width,
+                                              options.output_height, i, j, ch, alpha,
+                                              options.range_min);
+          mismatches += tensor[(j * options.output_width + i) * 3 + ch] != expected;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
 TEST(ImageToTensor, NonFiniteRegionGivesTheRangeMinimumNotARead) {
   const cv::Mat image = CodedImage();
   std::vector<float> tensor(2 * 2 * 3, 7.0f);
