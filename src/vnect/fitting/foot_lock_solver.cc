@@ -43,8 +43,9 @@ std::vector<int> AllButTheLegs(const PoseModel& model) {
   std::vector<int> fixed = {0, 1, 2};
   for (int i = 0; i < model.num_rotated_joints(); ++i) {
     const int joint = model.RotatedJoint(i);
-    const bool moves_a_foot = std::any_of(kFootJoints.begin(), kFootJoints.end(),
-                                          [&](Joint foot) { return topology.IsAncestor(joint, foot); });
+    const bool moves_a_foot =
+        std::any_of(kFootJoints.begin(), kFootJoints.end(),
+                    [&](Joint foot) { return topology.IsAncestor(joint, foot); });
     if (moves_a_foot && !topology.IsAncestor(joint, kNeck)) continue;
     for (int k = 0; k < 3; ++k) fixed.push_back(3 + 3 * i + k);
   }

@@ -22,6 +22,7 @@ using vnect::testing::RunCommand;
 
 const std::string kVnect = std::string(VNECT_BINARY_DIR) + "/apps/vnect/vnect";
 const std::string kImages = std::string(VNECT_DATA_DIR) + "/images";
+const std::string kSharedVideo = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
 
 fs::path TempDir(const std::string& name) {
   return vnect::testing::FreshTempDir("hands_command_test", name);
@@ -30,6 +31,35 @@ fs::path TempDir(const std::string& name) {
 nlohmann::json ReadJson(const fs::path& path) {
   std::ifstream file(path);
   return nlohmann::json::parse(file);
+}
+
+// `vnect run --hands` with `flags` on the shared video's first 10 frames, pose lines to `json`.
+CommandResult RunTenFramesWithHands(const std::string& flags, const fs::path& json) {
+  return RunCommand(kVnect + " run --input " + kSharedVideo + " --max-frames 10 --hands " + flags +
+                    " --json " + json.string());
+}
+
+// Of a run's pose lines: the tracked ones, which must all carry "hands", and the hands found in
+// them.
+struct HandCounts {
+  int lines_with_hands = 0;
+  int found = 0;
+};
+HandCounts CountHands(const fs::path& pose_lines) {
+  std::ifstream lines(pose_lines);
+  std::string line;
+  HandCounts counts;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.at("state") == "untracked") continue;
+    EXPECT_TRUE(j.contains("hands")) << line.substr(0, 200);
+    counts.lines_with_hands += j.contains("hands");
+    for (const char* side : {"left", "right"}) {
+      const nlohmann::json& hand = j["hands"][side];
+      if (hand.is_object() && hand.at("tracked").get<bool>()) ++counts.found;
+    }
+  }
+  return counts;
 }
 
 TEST(VnectDetectHands, WritesBothHandsWhereMediaPipeFindsThem) {
@@ -108,23 +138,13 @@ TEST(VnectHands, MissingHandModelIsAnErrorNamingTheFile) {
 // and full are networks.
 TEST(VnectRunHands, LiteHandModelOnRequest) {
   const fs::path dir = TempDir("lite");
-  const std::string input = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
-  const CommandResult r = RunCommand(kVnect + " run --input " + input +
-                                     " --max-frames 10 --hands --hand-model lite --json " +
-                                     (dir / "lite.jsonl").string());
+  const std::string& input = kSharedVideo;
+  const CommandResult r = RunTenFramesWithHands("--hand-model lite", dir / "lite.jsonl");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("+hands-lite"), std::string::npos) << r.output;
-  std::ifstream lines(dir / "lite.jsonl");
-  std::string line;
-  int found = 0;
-  while (std::getline(lines, line)) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    for (const char* side : {"left", "right"}) {
-      const nlohmann::json& hand = j["hands"][side];
-      if (hand.is_object() && hand.at("tracked").get<bool>()) ++found;
-    }
-  }
-  EXPECT_GT(found, 10);
+  const HandCounts counts = CountHands(dir / "lite.jsonl");
+  EXPECT_EQ(counts.lines_with_hands, 10);
+  EXPECT_GT(counts.found, 10);
 
   const fs::path models = dir / "models";
   fs::create_directories(models);
@@ -151,34 +171,21 @@ TEST(VnectRunHands, LiteHandModelOnRequest) {
 
 TEST(VnectRunHands, PoseLinesCarryTheHandsOnlyWithTheFlag) {
   const fs::path dir = TempDir("run");
-  const std::string input = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
-  const CommandResult r = RunCommand(kVnect + " run --input " + input +
-                                     " --max-frames 10 --hands --json " +
-                                     (dir / "hands.jsonl").string());
+  const std::string& input = kSharedVideo;
+  const CommandResult r = RunTenFramesWithHands("", dir / "hands.jsonl");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("  hands "), std::string::npos) << "no hand stage in the summary\n"
                                                           << r.output;
-  std::ifstream lines(dir / "hands.jsonl");
-  std::string line;
-  int with_hands = 0, found = 0;
-  while (std::getline(lines, line)) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    if (j.at("state") == "untracked") continue;
-    ASSERT_TRUE(j.contains("hands")) << line.substr(0, 200);
-    ++with_hands;
-    for (const char* side : {"left", "right"}) {
-      const nlohmann::json& hand = j["hands"][side];
-      if (hand.is_object() && hand.at("tracked").get<bool>()) ++found;
-    }
-  }
-  EXPECT_EQ(with_hands, 10);
-  EXPECT_GT(found, 10);  // Both hands are in view on most of these frames.
+  const HandCounts counts = CountHands(dir / "hands.jsonl");
+  EXPECT_EQ(counts.lines_with_hands, 10);
+  EXPECT_GT(counts.found, 10);  // Both hands are in view on most of these frames.
   const CommandResult plain = RunCommand(kVnect + " run --input " + input +
                                          " --max-frames 3 --json " +
                                          (dir / "plain.jsonl").string());
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   EXPECT_EQ(plain.output.find("  hands "), std::string::npos) << plain.output;
   std::ifstream plain_lines(dir / "plain.jsonl");
+  std::string line;
   while (std::getline(plain_lines, line)) {
     EXPECT_FALSE(nlohmann::json::parse(line).contains("hands"));
   }
@@ -188,7 +195,7 @@ TEST(VnectRunHands, PoseLinesCarryTheHandsOnlyWithTheFlag) {
 // is the body with both hands (61 joints, as the pose lines' rotations), and so is the glTF's.
 TEST(VnectRunHands, FittedFingersReachThePoseLinesAndTheAnimationFiles) {
   const fs::path dir = TempDir("animation");
-  const std::string input = std::string(VNECT_DATA_DIR) + "/video/single_person_white_bg.mp4";
+  const std::string& input = kSharedVideo;
   const CommandResult r = RunCommand(kVnect + " run --input " + input +
                                      " --max-frames 10 --hands --json " +
                                      (dir / "p.jsonl").string() + " --bvh " +

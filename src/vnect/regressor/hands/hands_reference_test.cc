@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -170,35 +171,54 @@ std::string VideoFile(int index) {
   return ReferenceDir() + name;
 }
 
-// Video mode over every 5th frame, fed in order at MediaPipe's timestamps: body regions and hand
-// regions tracked from frame to frame, through the decorator `--hands` uses.
-TEST(HandsReference, VideoTrackingMatchesMediaPipeHolistic) {
+// Every 5th frame of the shared video in order at MediaPipe's timestamps, the body and then the
+// hands found on it (tracking as `vnect run`), each handed to `check` with the frame's reference;
+// returns how many frames were compared (42 when FFmpeg decoded the video).
+int ForEachReferenceFrame(
+    HandLandmarkModel model,
+    const std::function<void(int index, const ReferenceFrame&, const Hands&, const HandSteps&)>&
+        check) {
   auto body = MakeBody(/*tracking=*/true);
-  auto tracker = MakeTracker(/*tracking=*/true);
-  ASSERT_NE(body, nullptr);
-  ASSERT_NE(tracker, nullptr);
+  auto tracker = MakeTracker(/*tracking=*/true, model);
+  if (body == nullptr || tracker == nullptr) return 0;
   FfmpegFrames frames(kVideo, 960, 540);
   cv::Mat frame;
-  Tally tally;
-  int compared = 0, from_previous = 0, left_found = 0, right_found = 0;
+  int compared = 0;
   for (int index = 0; index <= 205 && frames.Read(&frame); ++index) {
     if (index % 5 != 0) continue;
     const ReferenceFrame ref = ReadReference(VideoFile(index));
     auto people = body->Process(frame, ref.timestamp_ms * 1000);
-    ASSERT_TRUE(people.ok()) << people.status().ToString();
-    ASSERT_EQ(people->size(), 1u) << index;
+    EXPECT_TRUE(people.ok()) << people.status().ToString();
+    if (!people.ok() || people->size() != 1u) {
+      ADD_FAILURE() << "frame " << index << ": expected one person";
+      return compared;
+    }
     HandSteps steps;
     auto hands = tracker->Process(frame, people->front().track_id, people->front().landmarks,
                                   &steps);
-    ASSERT_TRUE(hands.ok()) << hands.status().ToString();
-    const std::string what = "frame " + std::to_string(index);
-    tally.Add(CompareHand(hands->left, steps.left, ref.left_hand, ref, what + " left"));
-    tally.Add(CompareHand(hands->right, steps.right, ref.right_hand, ref, what + " right"));
-    from_previous += steps.left.from_previous_frame + steps.right.from_previous_frame;
-    left_found += hands->left && hands->left->tracked;
-    right_found += hands->right && hands->right->tracked;
+    EXPECT_TRUE(hands.ok()) << hands.status().ToString();
+    if (!hands.ok()) return compared;
+    check(index, ref, *hands, steps);
     ++compared;
   }
+  return compared;
+}
+
+// Video mode over every 5th frame, fed in order at MediaPipe's timestamps: body regions and hand
+// regions tracked from frame to frame, through the decorator `--hands` uses.
+TEST(HandsReference, VideoTrackingMatchesMediaPipeHolistic) {
+  Tally tally;
+  int from_previous = 0, left_found = 0, right_found = 0;
+  const int compared = ForEachReferenceFrame(
+      HandLandmarkModel::kFull,
+      [&](int index, const ReferenceFrame& ref, const Hands& hands, const HandSteps& steps) {
+        const std::string what = "frame " + std::to_string(index);
+        tally.Add(CompareHand(hands.left, steps.left, ref.left_hand, ref, what + " left"));
+        tally.Add(CompareHand(hands.right, steps.right, ref.right_hand, ref, what + " right"));
+        from_previous += steps.left.from_previous_frame + steps.right.from_previous_frame;
+        left_found += hands.left && hands.left->tracked;
+        right_found += hands.right && hands.right->tracked;
+      });
   ASSERT_EQ(compared, 42) << "could not decode the video with ffmpeg (scripts/setup.sh installs it)";
   EXPECT_EQ(left_found, 33);  // README: left hand in 33 of 42 frames, right in 36.
   EXPECT_EQ(right_found, 36);
@@ -210,31 +230,19 @@ TEST(HandsReference, VideoTrackingMatchesMediaPipeHolistic) {
 // The lite hand landmark network against MediaPipe Holistic's (full) on the same video: not the
 // same network, so not the same numbers, but the same hands found and their landmarks near.
 TEST(HandsReference, LiteHandModelStaysNearMediaPipeHolistic) {
-  auto body = MakeBody(/*tracking=*/true);
-  auto tracker = MakeTracker(/*tracking=*/true, HandLandmarkModel::kLite);
-  ASSERT_NE(body, nullptr);
-  ASSERT_NE(tracker, nullptr);
-  FfmpegFrames frames(kVideo, 960, 540);
-  cv::Mat frame;
   Tally tally;
-  int compared = 0, only_lite = 0, only_full = 0;
-  for (int index = 0; index <= 205 && frames.Read(&frame); ++index) {
-    if (index % 5 != 0) continue;
-    const ReferenceFrame ref = ReadReference(VideoFile(index));
-    auto people = body->Process(frame, ref.timestamp_ms * 1000);
-    ASSERT_TRUE(people.ok()) << people.status().ToString();
-    ASSERT_EQ(people->size(), 1u) << index;
-    auto hands = tracker->Process(frame, people->front().track_id, people->front().landmarks);
-    ASSERT_TRUE(hands.ok()) << hands.status().ToString();
-    for (const auto& [ours, theirs] : {std::pair{&hands->left, &ref.left_hand},
-                                       std::pair{&hands->right, &ref.right_hand}}) {
-      const bool found = ours->has_value() && (*ours)->tracked;
-      only_lite += found && theirs->landmarks.empty();
-      only_full += !found && !theirs->landmarks.empty();
-      if (found && !theirs->landmarks.empty()) tally.Add(HandErrors(**ours, *theirs));
-    }
-    ++compared;
-  }
+  int only_lite = 0, only_full = 0;
+  const int compared = ForEachReferenceFrame(
+      HandLandmarkModel::kLite,
+      [&](int, const ReferenceFrame& ref, const Hands& hands, const HandSteps&) {
+        for (const auto& [ours, theirs] : {std::pair{&hands.left, &ref.left_hand},
+                                           std::pair{&hands.right, &ref.right_hand}}) {
+          const bool found = ours->has_value() && (*ours)->tracked;
+          only_lite += found && theirs->landmarks.empty();
+          only_full += !found && !theirs->landmarks.empty();
+          if (found && !theirs->landmarks.empty()) tally.Add(HandErrors(**ours, *theirs));
+        }
+      });
   ASSERT_EQ(compared, 42) << "could not decode the video with ffmpeg (scripts/setup.sh installs it)";
   tally.Print("video, lite hand network against Holistic's full");
   std::sort(tally.medians.begin(), tally.medians.end());
