@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command_registry.h"
+#include "hand_model_option.h"
 #include "vnect/io/hands_json.h"
 #include "vnect/pipeline/regressor_factory.h"
 #include "vnect/regressor/blazepose/blazepose_drawing.h"
@@ -106,9 +108,11 @@ nlohmann::json ResultJson(const cv::Mat& image, const blazepose::BlazePoseResult
 
 // MediaPipe Holistic's hand path on the person's body landmarks (static mode: no tracking).
 StatusOr<Hands> FindHands(const cv::Mat& image, const blazepose::BlazePoseOptions& options,
+                          hands::HandLandmarkModel hand_model,
                           const blazepose::BlazePoseResult& result) {
   hands::HandModelOptions models;
   models.model_dir = options.model_dir;
+  models.landmark_model = hand_model;
   models.num_threads = options.num_threads;
   hands::HandTrackerOptions tracking;
   tracking.tracking = false;
@@ -131,8 +135,9 @@ const char* HandState(const std::optional<HandObservation>& hand) {
 // fields but "image_size" and "detected"…}]}; the drawing has everyone, each with their id.
 Status RunPeople(const std::string& image_path, const cv::Mat& image,
                  const std::vector<blazepose::BlazePosePerson>& people,
-                 const blazepose::BlazePoseOptions& options, bool with_hands,
-                 const std::string& json_path, const std::string& draw_path) {
+                 const blazepose::BlazePoseOptions& options,
+                 std::optional<hands::HandLandmarkModel> hand_model, const std::string& json_path,
+                 const std::string& draw_path) {
   nlohmann::json j;
   j["image_size"] = {image.cols, image.rows};
   j["people"] = nlohmann::json::array();
@@ -145,8 +150,9 @@ Status RunPeople(const std::string& image_path, const cv::Mat& image,
     fields["id"] = person.id;
     fields["detector_score"] = person.result.detection ? person.result.detection->score : 0.0f;
     fields["pose_presence"] = person.result.pose_presence;
-    if (with_hands) {
-      VNECT_ASSIGN_OR_RETURN(const Hands hands, FindHands(image, options, person.result));
+    if (hand_model) {
+      VNECT_ASSIGN_OR_RETURN(const Hands hands,
+                             FindHands(image, options, *hand_model, person.result));
       fields["hands"] = jsonl::HandsToJson(hands);
     }
     j["people"].push_back(std::move(fields));
@@ -173,15 +179,17 @@ Status RunPeople(const std::string& image_path, const cv::Mat& image,
   return OkStatus();
 }
 
+// `hand_model`: the hand landmark network of --hands; none: no hands looked for.
 Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& options,
-           bool with_hands, const std::string& json_path, const std::string& draw_path) {
+           std::optional<hands::HandLandmarkModel> hand_model, const std::string& json_path,
+           const std::string& draw_path) {
   VNECT_ASSIGN_OR_RETURN(const cv::Mat image, ReadImage(image_path));
   VNECT_ASSIGN_OR_RETURN(auto regressor, blazepose::BlazePoseRegressor::Create(options));
   SequentialRunner sequential;
   VNECT_ASSIGN_OR_RETURN(const std::vector<blazepose::BlazePosePerson> people,
                          regressor->ProcessPeople(image, /*timestamp_us=*/0, sequential));
   if (options.people.max_people > 1) {
-    return RunPeople(image_path, image, people, options, with_hands, json_path, draw_path);
+    return RunPeople(image_path, image, people, options, hand_model, json_path, draw_path);
   }
   const blazepose::BlazePoseResult result =
       people.empty() ? blazepose::BlazePoseResult{} : people.front().result;
@@ -189,8 +197,8 @@ Status Run(const std::string& image_path, const blazepose::BlazePoseOptions& opt
   const PersonEstimate* found = result.detected ? &person : nullptr;
   // Loaded before anything is written, so that a missing hand model leaves no output behind.
   std::optional<Hands> hands;
-  if (with_hands) {
-    VNECT_ASSIGN_OR_RETURN(hands, FindHands(image, options, result));
+  if (hand_model) {
+    VNECT_ASSIGN_OR_RETURN(hands, FindHands(image, options, *hand_model, result));
   }
   if (!json_path.empty()) {
     nlohmann::json j = ResultJson(image, result, found);
@@ -268,8 +276,11 @@ int RunDetect(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--threads", options.num_threads, "inference threads")->capture_default_str();
   bool with_hands = false;
-  app.add_flag("--hands", with_hands,
-               "also find both hands (MediaPipe Holistic's hand path; BlazePose models only)");
+  auto* hands_flag =
+      app.add_flag("--hands", with_hands,
+                   "also find both hands (MediaPipe Holistic's hand path; BlazePose models only)");
+  std::string hand_model;
+  AddHandModelOption(app, hands_flag, &hand_model);
   app.add_option("--max-people", options.people.max_people,
                  "find up to N people (BlazePose); above 1 the JSON lists them as \"people\" "
                  "with their ids")
@@ -288,7 +299,9 @@ int RunDetect(int argc, char** argv) {
     status = RunLocationMap(image_path, model_name, factory_options, json_path, draw_path);
   } else {
     options.model = *blazepose::LandmarkModelFromName(model_name);
-    status = Run(image_path, options, with_hands, json_path, draw_path);
+    status = Run(image_path, options,
+                 with_hands ? hands::HandLandmarkModelFromName(hand_model) : std::nullopt,
+                 json_path, draw_path);
   }
   if (!status.ok()) {
     std::fprintf(stderr, "vnect detect: %s\n", status.ToString().c_str());

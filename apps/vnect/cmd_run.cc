@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command_registry.h"
+#include "hand_model_option.h"
 #include "vnect/pipeline/run_job.h"
 #include "vnect/regressor/hands/hand_landmarker.h"
 #include "vnect/stream/vmc_sender.h"
@@ -94,13 +95,8 @@ int RunRun(int argc, char** argv) {
       app.add_flag("--hands", options.regressor.hands,
                    "also find the hands (MediaPipe Holistic's hand path: 21 landmarks per hand in "
                    "the pose lines; BlazePose models only)");
-  std::string hand_model = hands::HandLandmarkModelName(options.regressor.hand_model);
-  app.add_option("--hand-model", hand_model,
-                 "hand landmark network: full (MediaPipe Holistic's) or lite (MediaPipe Hands' "
-                 "lighter one: about half the cost, landmarks a little less exact)")
-      ->check(CLI::IsMember({"lite", "full"}))
-      ->needs(hands_flag)
-      ->capture_default_str();
+  std::string hand_model;
+  AddHandModelOption(app, hands_flag, &hand_model);
   app.add_option("--max-people", options.max_people,
                  "follow up to N people at once (BlazePose), each with their own id and skeleton; "
                  "above 1 the outputs take their several-people forms (docs/data_formats.md)")

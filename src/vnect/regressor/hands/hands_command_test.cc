@@ -1,8 +1,11 @@
 // `vnect detect --hands` and `vnect run --hands` as a user runs them: the "hands" field where the
 // hand path found MediaPipe Holistic's hands, absent without --hands, and a missing hand model as
 // a clear error naming the file (exit 1, no output left behind).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -62,35 +65,69 @@ HandCounts CountHands(const fs::path& pose_lines) {
   return counts;
 }
 
-TEST(VnectDetectHands, WritesBothHandsWhereMediaPipeFindsThem) {
-  const fs::path dir = TempDir("detect");
+// `vnect detect --hands FLAGS` on standing_white_bg.jpg: for each of its two hands, which
+// MediaPipe Holistic finds, the distances (px, sorted) of our 21 landmarks to Holistic's.
+std::map<std::string, std::vector<double>> DetectHandErrorsPx(const fs::path& dir,
+                                                               const std::string& flags) {
+  const fs::path json = dir / "out.json";
   const CommandResult r = RunCommand(kVnect + " detect --image " + kImages +
-                                     "/standing_white_bg.jpg --hands --json " +
-                                     (dir / "out.json").string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+                                     "/standing_white_bg.jpg --hands " + flags + " --json " +
+                                     json.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("hands: left found, right found"), std::string::npos) << r.output;
-  const nlohmann::json j = ReadJson(dir / "out.json");
+  std::map<std::string, std::vector<double>> errors;
+  if (r.exit_code != 0) return errors;
+  const nlohmann::json j = ReadJson(json);
   const auto ref = blazepose::testing::ReadReference(
       blazepose::testing::ReferenceDir() + "/holistic/static/complexity_1/standing_white_bg.json");
   for (const auto& [side, hand] :
        {std::pair{"left", ref.left_hand}, std::pair{"right", ref.right_hand}}) {
     const nlohmann::json& ours = j.at("hands").at(side);
-    ASSERT_TRUE(ours.is_object()) << side;
-    EXPECT_TRUE(ours.at("tracked").get<bool>()) << side;
-    ASSERT_EQ(ours.at("landmarks").size(), 21u);
-    ASSERT_EQ(ours.at("world_landmarks").size(), 21u);
-    ASSERT_EQ(hand.landmarks.size(), 21u);
-    for (int i = 0; i < 21; ++i) {
-      EXPECT_NEAR(ours["landmarks"][i][0].get<double>(), hand.landmarks[i].x, 0.5) << side << i;
-      EXPECT_NEAR(ours["landmarks"][i][1].get<double>(), hand.landmarks[i].y, 0.5) << side << i;
+    EXPECT_TRUE(ours.is_object() && ours.at("tracked").get<bool>()) << side;
+    EXPECT_EQ(ours.at("world_landmarks").size(), 21u) << side;
+    if (!ours.is_object() || ours.at("landmarks").size() != 21u || hand.landmarks.size() != 21u) {
+      ADD_FAILURE() << side << ": not 21 landmarks";
+      continue;
     }
+    for (int i = 0; i < 21; ++i) {
+      errors[side].push_back(
+          std::hypot(ours["landmarks"][i][0].get<double>() - hand.landmarks[i].x,
+                     ours["landmarks"][i][1].get<double>() - hand.landmarks[i].y));
+    }
+    std::sort(errors[side].begin(), errors[side].end());
   }
+  return errors;
+}
+
+TEST(VnectDetectHands, WritesBothHandsWhereMediaPipeFindsThem) {
+  const fs::path dir = TempDir("detect");
+  const auto errors = DetectHandErrorsPx(dir, "");
+  ASSERT_EQ(errors.size(), 2u);
+  for (const auto& [side, e] : errors) EXPECT_LT(e.back(), 0.5) << side;  // Every landmark.
   // Without --hands the JSON has no "hands" field.
   const CommandResult plain = RunCommand(kVnect + " detect --image " + kImages +
                                          "/standing_white_bg.jpg --json " +
                                          (dir / "plain.json").string());
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   EXPECT_FALSE(ReadJson(dir / "plain.json").contains("hands"));
+}
+
+// `vnect detect --hands --hand-model lite`: MediaPipe Hands' lighter network finds both hands of
+// the photo, near Holistic's (measured: per-hand median 1.34 and 4.45 px, worst landmark 9.6 px);
+// --hand-model without --hands is refused.
+TEST(VnectDetectHands, LiteHandModelOnRequest) {
+  const fs::path dir = TempDir("detect_lite");
+  const std::string photo = kImages + "/standing_white_bg.jpg";
+  const auto errors = DetectHandErrorsPx(dir, "--hand-model lite");
+  ASSERT_EQ(errors.size(), 2u);
+  for (const auto& [side, e] : errors) {
+    EXPECT_LT(e[10], 6.0) << side;  // The median.
+    EXPECT_LT(e.back(), 15.0) << side;
+  }
+  const CommandResult without_hands =
+      RunCommand(kVnect + " detect --image " + photo + " --hand-model lite");
+  EXPECT_NE(without_hands.exit_code, 0);
+  EXPECT_NE(without_hands.output.find("--hands"), std::string::npos) << without_hands.output;
 }
 
 TEST(VnectDetectHands, NoHandLookedForWhereTheWristIsNotVisible) {
