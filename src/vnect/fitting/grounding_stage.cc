@@ -113,7 +113,7 @@ GroundEstimate GroundingStage::Ground() const {
 }
 
 GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eigen::Vector3d& root_mm,
-                                     int64_t timestamp_us) {
+                                     int64_t timestamp_us, const FootContacts& seen) {
   GroundedPose out;
   out.rotations = rotations;
   out.root_mm = root_mm;
@@ -124,7 +124,12 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   has_previous_ = true;
   previous_us_ = timestamp_us;
 
-  const std::array<double, kNumFootPoints>& speeds = detector_.UpdateSpeeds(filtered, timestamp_us);
+  std::array<double, kNumFootPoints> speeds = detector_.UpdateSpeeds(filtered, timestamp_us);
+  const auto unseen = [&](int i) { return options_.only_seen_feet && !seen[i]; };
+  // An unseen point is never still: no floor sample.
+  for (int i = 0; i < kNumFootPoints; ++i) {
+    if (unseen(i)) speeds[i] = std::numeric_limits<double>::infinity();
+  }
   if (!options_.given_floor.has_value()) {
     estimator_.Add(filtered, speeds, timestamp_us);
   }
@@ -135,6 +140,11 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   }
   const GroundPlane& floor = *out.ground.plane;
   out.contacts = detector_.Classify(filtered, floor);
+  for (int i = 0; i < kNumFootPoints; ++i) {
+    if (!unseen(i)) continue;
+    detector_.Release(i);  // Its lock, if any, lets go as any released one does.
+    out.contacts[i] = false;
+  }
   if (options_.lock_feet) HoldFeet(filtered, floor, dt_s, &out);
   const Eigen::Isometry3d floor_from_camera = FloorFromCamera(floor, *world_origin_in_cam_);
   Joints3D world;

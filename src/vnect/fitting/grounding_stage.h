@@ -24,6 +24,12 @@ struct GroundingOptions {
   // Off: the floor, contacts and world joints are still estimated and output, but the pose is
   // published as filtered, without the foot-lock solve.
   bool lock_feet = true;
+  // On (`vnect run`): a foot point the network does not see (Process's `seen`) is neither a floor
+  // sample nor ever in contact, so no lock holds it. Its place is the pose prior's guess (a leg
+  // below the frame's edge): locking it held an invented foot on a floor estimated from invented
+  // toes (the shared video cut to its top 300 rows: hidden legs 8.66 instead of 6.64 mm/frame²).
+  // Off (`vnect fit`, whose tables were measured so): every foot point counts.
+  bool only_seen_feet = false;
   // Off (`vnect fit`): a held point's anchor is where it was planted (put on the floor, averaged
   // over anchor_frames), so it stays still. On (`vnect run`): its anchor is, each frame, where the
   // filtered point's viewing ray meets the floor at its standing height, so the lock fixes the
@@ -106,8 +112,10 @@ class GroundingStage {
   static StatusOr<std::unique_ptr<GroundingStage>> Create(const Skeleton& skeleton,
                                                           const GroundingOptions& options);
 
+  // `seen`: which foot points (kFootJoints order) the network sees this frame; only read with
+  // GroundingOptions::only_seen_feet.
   GroundedPose Process(const JointRotations& rotations, const Eigen::Vector3d& root_mm,
-                       int64_t timestamp_us);
+                       int64_t timestamp_us, const FootContacts& seen = {true, true, true, true});
   // Ends contacts, locks and the root correction (the person was lost); the floor is kept, since
   // the camera did not move.
   void Reset();

@@ -265,5 +265,42 @@ TEST_F(GroundingStageTest, AContactBackDuringItsReleaseResumesWithoutAJump) {
   EXPECT_EQ(resumed_frames, 5);
 }
 
+// only_seen_feet (`vnect run`): a foot point the network does not see is never in contact, so it
+// is not held, and gives the floor no samples. The filtered person stands 20 mm above the floor
+// (within the contact heights): a held toe is drawn down onto it, a free one stays. The right toe
+// and ankle are unseen (a leg below the frame's edge), the left ones seen.
+TEST_F(GroundingStageTest, AnUnseenFootIsNeitherHeldNorAFloorSample) {
+  GroundingOptions options = StiffRoot(floor_);
+  options.only_seen_feet = true;
+  auto stage = GroundingStage::Create(skeleton_, options).value();
+  const Eigen::Vector3d root = kRoot + Eigen::Vector3d(0.0, -20.0, 0.0);
+  const FootContacts left_seen = {false, false, true, true};
+  GroundedPose pose;
+  for (int frame = 0; frame < 20; ++frame) {
+    pose = stage->Process(IdentityRotations(), root, frame * kFrameUs, left_seen);
+    ASSERT_FALSE(pose.contacts[0] || pose.contacts[1]) << frame;
+  }
+  ASSERT_TRUE(pose.contacts[3]);  // The left toe (its ankle is above its on-height here).
+  const JointPositions filtered = ForwardKinematics(skeleton_, IdentityRotations(), root);
+  EXPECT_NEAR(floor_.HeightMm(filtered[kRightToe]), 20.0, 1e-6);
+  EXPECT_GT(floor_.HeightMm(pose.joints_3d_global_mm[kRightToe]), 15.0);  // Free.
+  EXPECT_LT(floor_.HeightMm(pose.joints_3d_global_mm[kLeftToe]), 5.0);    // Held on the floor.
+
+  // With the floor to be estimated, toes never seen give it nothing: it stays "estimating".
+  GroundingOptions estimating = options;
+  estimating.given_floor.reset();
+  auto blind = GroundingStage::Create(skeleton_, estimating).value();
+  for (int frame = 0; frame < 120; ++frame) {
+    pose = blind->Process(IdentityRotations(), kRoot, frame * kFrameUs, {false, false, false, false});
+  }
+  EXPECT_EQ(pose.ground.state, GroundState::kEstimating);
+  // Seen, the same feet give it one.
+  auto seeing = GroundingStage::Create(skeleton_, estimating).value();
+  for (int frame = 0; frame < 120; ++frame) {
+    pose = seeing->Process(IdentityRotations(), kRoot, frame * kFrameUs);
+  }
+  EXPECT_EQ(pose.ground.state, GroundState::kEstimated);
+}
+
 }  // namespace
 }  // namespace vnect::fitting

@@ -284,7 +284,10 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& given) {
   Eigen::Vector3d root = filtered[kRootJoint];
   if (grounding_ != nullptr) {
     // The floor, contacts and foot locks on the filtered pose: what is published keeps them.
-    fitting::GroundedPose grounded = grounding_->Process(rotations, root, observation.timestamp_us);
+    FootContacts seen;
+    for (int i = 0; i < kNumFootPoints; ++i) seen[i] = view.observed[kFootJoints[i]] >= 0.5;
+    fitting::GroundedPose grounded =
+        grounding_->Process(rotations, root, observation.timestamp_us, seen);
     rotations = grounded.rotations;
     root = grounded.root_mm;
     pose.ground = grounded.ground;

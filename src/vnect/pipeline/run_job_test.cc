@@ -252,7 +252,7 @@ TEST(RunJob, TracksTheSharedVideoSteadily) {
   Print("--smoothing smooth (default)", fitted, raw);
 
   // Issue 4: at least 3x less jitter than the raw per-frame output, on every measure (measured
-  // 3.11-3.36x with the feet locked, the default; 3.5-3.9x without; docs/run.md; the margin
+  // 3.09-3.33x with the feet locked, the default; 3.5-3.9x without; docs/run.md; the margin
   // covers decoder and model numerics).
   EXPECT_GE(raw.local_jitter, 3.0 * fitted.local_jitter);
   EXPECT_GE(raw.global_jitter, 3.0 * fitted.global_jitter);
