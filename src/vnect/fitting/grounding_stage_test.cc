@@ -159,6 +159,17 @@ GroundingOptions StiffRoot(const GroundPlane& floor) {
   return options;
 }
 
+// The foot-lock solve as `vnect run` sets it (pipeline/cnn_tracker_options.cc): a stiff root,
+// anchors on the viewing rays, every joint kept on its ray, only the legs moving, ω_lock 10.
+GroundingOptions RunsSolve(const GroundPlane& floor) {
+  GroundingOptions options = StiffRoot(floor);
+  options.anchors_on_rays = true;
+  options.solver.ray_weight = 100.0;
+  options.solver.legs_only = true;
+  options.solver.lock_weight = 10.0;
+  return options;
+}
+
 TEST_F(GroundingStageTest, AStiffRootDoesNotTakeTheLegsNoise) {
   GroundingOptions loose;
   loose.given_floor = floor_;
@@ -207,10 +218,7 @@ TEST_F(GroundingStageTest, RayAnchorsPutTheFootOnTheFloorWhereTheImageSeesIt) {
 // the hips stay exactly where the filters put them, and the hips too (their place is the root's
 // and the pelvis's).
 TEST_F(GroundingStageTest, LegsOnlyLeavesEverythingAboveTheLegsAsFiltered) {
-  GroundingOptions options = StiffRoot(floor_);
-  options.anchors_on_rays = true;
-  options.solver.ray_weight = 100.0;
-  options.solver.legs_only = true;
+  GroundingOptions options = RunsSolve(floor_);
   auto stage = GroundingStage::Create(skeleton_, options).value();
   const Eigen::Vector3d root = kRoot + Eigen::Vector3d(0.0, 30.0, 0.0);
   const JointPositions filtered = ForwardKinematics(skeleton_, IdentityRotations(), root);
@@ -237,11 +245,7 @@ TEST_F(GroundingStageTest, LegsOnlyLeavesEverythingAboveTheLegsAsFiltered) {
 // holds the toe on the floor along its ray; for two frames the filtered body rises 100 mm (the
 // contacts end), then comes back.
 TEST_F(GroundingStageTest, AContactBackDuringItsReleaseResumesWithoutAJump) {
-  GroundingOptions options = StiffRoot(floor_);
-  options.anchors_on_rays = true;
-  options.solver.ray_weight = 100.0;
-  options.solver.legs_only = true;
-  options.solver.lock_weight = 10.0;
+  GroundingOptions options = RunsSolve(floor_);
   // Speeds are not what this is about: let the contacts follow the heights.
   options.contacts.on_speed_mm_per_s = 1e5;
   options.contacts.off_speed_mm_per_s = 2e5;
