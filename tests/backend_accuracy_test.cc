@@ -184,6 +184,27 @@ INSTANTIATE_TEST_SUITE_P(FewClips, Grounding, ::testing::ValuesIn(GroundingCases
                                   (info.param.true_height ? "_true_height" : "");
                          });
 
+// A slow walk from 6 m to 2 m towards the camera (05_01_walk at its file's 25 fps) at the `half`
+// noise: the first floor, from toes 6 m away, came out tilted 6.3° and stayed so, gating out the
+// samples that would have corrected it; 2 m from the camera it stood 40 cm above the true floor,
+// the locks lifted the feet to it and the body followed (global MPJPE 132 mm against the raw
+// estimate's 62, FS 118 mm/frame). GroundPlaneEstimator now takes a fresh fit that explains
+// clearly more samples.
+TEST(SlowWalkTowardsTheCamera, AFirstFloorTiltIsCorrected) {
+  const Comparison c = Compare(std::string(VNECT_DATA_DIR) + "/bvh/more/cmu_secondlife/05_01_walk.bvh",
+                               "half", /*true_height=*/false);
+  ASSERT_TRUE(c.fit.grounding.has_value());
+  const GroundingMetrics& g = *c.fit.grounding;
+  std::printf("MPJPE %.1f / %.1f, accel %.1f / %.1f, FS %.1f, floor %.2f deg off\n", c.raw.mpjpe_mm,
+              c.fit.mpjpe_mm, c.raw.accel_error_mm_per_frame2, c.fit.accel_error_mm_per_frame2,
+              g.foot_skating_mm_per_frame, g.floor_normal_error_deg);
+  ASSERT_TRUE(g.has_floor);
+  EXPECT_LT(g.floor_normal_error_deg, 3.0);
+  EXPECT_LE(g.foot_skating_mm_per_frame, 15.0);
+  EXPECT_LT(c.fit.mpjpe_mm, c.raw.mpjpe_mm);
+  EXPECT_LE(3.0 * c.fit.accel_error_mm_per_frame2, c.raw.accel_error_mm_per_frame2);
+}
+
 // Issue 13's per-clip thresholds at the default noise, on three long clips with feet on the floor
 // for most of their frames (CMU 01_01 and 002_05, the Bandai dance): global MPJPE and root depth
 // <= 0.8 x raw, accel. <= raw / 3, PCK >= raw, constant bones and FS <= 25 mm/frame on each; the

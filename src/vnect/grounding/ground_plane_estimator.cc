@@ -39,6 +39,9 @@ Status GroundPlaneEstimatorOptions::Validate() const {
     return InvalidArgumentError("ground plane max_samples must be >= 2 * min_samples");
   }
   if (refit_interval < 1) return InvalidArgumentError("ground plane refit_interval must be >= 1");
+  if (!(refit_support_ratio >= 1.0) || !std::isfinite(refit_support_ratio)) {
+    return InvalidArgumentError("ground plane refit_support_ratio must be >= 1");
+  }
   return OkStatus();
 }
 
@@ -102,26 +105,9 @@ void GroundPlaneEstimator::Add(const Joints3D& pose_in_cam,
   }
 }
 
-void GroundPlaneEstimator::Refit() {
-  if (static_cast<int>(samples_.size()) < options_.min_provisional_samples) return;
-  const bool hold_tilt = estimated_normal_.has_value() && options_.estimated_prior_variance_mm2 > 0.0;
-  const Eigen::Vector3d prior = hold_tilt ? *estimated_normal_ : UpPrior();
-  const double prior_variance_mm2 =
-      hold_tilt ? options_.estimated_prior_variance_mm2 : options_.prior_variance_mm2;
-  Eigen::Vector3d normal = estimate_.plane.has_value() ? estimate_.plane->normal : prior;
-  // Start from the current plane; the first time, at the samples' median height (most candidates
-  // are planted feet). Refits start from the plane found so far, so that feet planted on a box or a
-  // step for a while (another level) are outliers instead of pulling the floor up to them.
-  double offset = 0.0;
-  if (estimate_.plane.has_value()) {
-    offset = estimate_.plane->offset_mm;
-  } else {
-    std::vector<double> heights;
-    heights.reserve(samples_.size());
-    for (const Eigen::Vector3d& s : samples_) heights.push_back(normal.dot(s));
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    offset = -heights[heights.size() / 2];
-  }
+std::optional<GroundPlane> GroundPlaneEstimator::FitFrom(GroundPlane plane,
+                                                         const Eigen::Vector3d& prior,
+                                                         double prior_variance_mm2) const {
   const Eigen::Matrix3d prior_term =
       prior_variance_mm2 * (Eigen::Matrix3d::Identity() - prior * prior.transpose());
   for (int iteration = 0; iteration < 4; ++iteration) {
@@ -129,24 +115,75 @@ void GroundPlaneEstimator::Refit() {
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
     int count = 0;
     for (const Eigen::Vector3d& s : samples_) {
-      if (std::abs(normal.dot(s) + offset) > options_.inlier_distance_mm) continue;
+      if (std::abs(plane.normal.dot(s) + plane.offset_mm) > options_.inlier_distance_mm) continue;
       sum += s;
       outer += s * s.transpose();
       ++count;
     }
-    if (count < options_.min_provisional_samples) return;
+    if (count < options_.min_provisional_samples) return std::nullopt;
     const Eigen::Vector3d centre = sum / count;
     const Eigen::Matrix3d scatter = outer / count - centre * centre.transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter + prior_term);
-    normal = eigen.eigenvectors().col(0);  // Smallest eigenvalue first.
-    if (normal.dot(prior) < 0.0) normal = -normal;
-    offset = -normal.dot(centre);
+    plane.normal = eigen.eigenvectors().col(0);  // Smallest eigenvalue first.
+    if (plane.normal.dot(prior) < 0.0) plane.normal = -plane.normal;
+    plane.offset_mm = -plane.normal.dot(centre);
   }
-  estimate_.plane = GroundPlane{normal, offset};
+  return plane;
+}
+
+std::optional<GroundPlane> GroundPlaneEstimator::FitFromPrior(const Eigen::Vector3d& prior,
+                                                              double prior_variance_mm2) const {
+  // At the samples' median height along the prior: most candidates are planted feet.
+  std::vector<double> heights;
+  heights.reserve(samples_.size());
+  for (const Eigen::Vector3d& s : samples_) heights.push_back(prior.dot(s));
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return FitFrom(GroundPlane{prior, -heights[heights.size() / 2]}, prior, prior_variance_mm2);
+}
+
+bool GroundPlaneEstimator::Refines(const GroundPlane& candidate, const GroundPlane& current) const {
+  int current_inliers = 0, kept = 0, candidate_inliers = 0;
+  for (const Eigen::Vector3d& s : samples_) {
+    const bool in_candidate =
+        std::abs(candidate.normal.dot(s) + candidate.offset_mm) <= options_.inlier_distance_mm;
+    candidate_inliers += in_candidate;
+    if (std::abs(current.normal.dot(s) + current.offset_mm) <= options_.inlier_distance_mm) {
+      ++current_inliers;
+      kept += in_candidate;
+    }
+  }
+  return candidate_inliers >= options_.refit_support_ratio * current_inliers &&
+         kept >= 0.5 * current_inliers;
+}
+
+void GroundPlaneEstimator::Refit() {
+  if (static_cast<int>(samples_.size()) < options_.min_provisional_samples) return;
+  const bool hold_tilt = estimated_normal_.has_value() && options_.estimated_prior_variance_mm2 > 0.0;
+  const Eigen::Vector3d prior = hold_tilt ? *estimated_normal_ : UpPrior();
+  const double prior_variance_mm2 =
+      hold_tilt ? options_.estimated_prior_variance_mm2 : options_.prior_variance_mm2;
+  std::optional<GroundPlane> plane;
+  if (!estimate_.plane.has_value()) {
+    plane = FitFromPrior(prior, prior_variance_mm2);
+  } else {
+    // Refits start from the plane found so far, so that feet planted on a box or a step for a
+    // while (another level) are outliers instead of pulling the floor up to them. But a first
+    // plane tilted by a few degrees (toes wandering along their viewing rays while the person
+    // stood far away) gates out, as outliers, the samples that would correct it once the person
+    // has walked a metre: on a slow walk towards the camera (05_01_walk at the `half` noise) it
+    // explained 84 of 995 samples and stood 40 cm above the true floor 2 m from the camera. So
+    // the plane fitted afresh from the prior replaces it when it explains clearly more samples
+    // and most of those the current plane explains (a refinement, not another level).
+    plane = FitFrom(*estimate_.plane, prior, prior_variance_mm2);
+    const std::optional<GroundPlane> afresh = FitFromPrior(prior, prior_variance_mm2);
+    if (afresh.has_value() && (!plane.has_value() || Refines(*afresh, *plane))) plane = afresh;
+  }
+  if (!plane.has_value()) return;
+  estimate_.plane = plane;
   const double seen_s = (last_timestamp_us_ - first_sample_us_) * 1e-6;
   if (total_samples_ >= options_.min_samples && seen_s >= options_.min_duration_s) {
     estimate_.state = GroundState::kEstimated;
-    if (!estimated_normal_.has_value()) estimated_normal_ = normal;
+    if (!estimated_normal_.has_value()) estimated_normal_ = plane->normal;
   }
 }
 

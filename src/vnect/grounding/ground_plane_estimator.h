@@ -44,6 +44,9 @@ struct GroundPlaneEstimatorOptions {
   // Samples kept (the oldest half is thinned when full); the fit runs every refit_interval frames.
   int max_samples = 4000;
   int refit_interval = 5;
+  // A plane fitted afresh from the prior replaces the current one when it has this many times its
+  // inliers and keeps at least half of them (GroundPlaneEstimator::Refit says why); >= 1.
+  double refit_support_ratio = 1.5;
 
   Status Validate() const;
 };
@@ -77,6 +80,16 @@ class GroundPlaneEstimator {
 
  private:
   void Refit();
+  // Four rounds of the inlier fit from `start`, regularised towards `prior`; none when fewer than
+  // min_provisional_samples samples lie within inlier_distance_mm of a round's plane.
+  std::optional<GroundPlane> FitFrom(GroundPlane start, const Eigen::Vector3d& prior,
+                                     double prior_variance_mm2) const;
+  // The same from the prior's normal at the samples' median height along it.
+  std::optional<GroundPlane> FitFromPrior(const Eigen::Vector3d& prior,
+                                          double prior_variance_mm2) const;
+  // Whether `candidate` explains refit_support_ratio times the samples `current` does, and at
+  // least half of those.
+  bool Refines(const GroundPlane& candidate, const GroundPlane& current) const;
 
   GroundPlaneEstimatorOptions options_;
   std::vector<Eigen::Vector3d> samples_;  // Candidate sole points, camera space.

@@ -1,6 +1,7 @@
 #include "vnect/grounding/ground_plane_estimator.h"
 
 #include <limits>
+#include <utility>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -35,7 +36,8 @@ double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-// A camera 1.4 m above the floor pitched down by 15°: the true floor, and a basis on it.
+// A camera `height_mm` above the floor pitched down by `pitch_deg`: the true floor, and a basis on
+// it.
 struct Floor {
   Eigen::Vector3d up, right, forward;
   double offset_mm;
@@ -43,14 +45,14 @@ struct Floor {
     return -offset_mm * up + x_mm * right + z_mm * forward;
   }
 };
-Floor PitchedFloor() {
-  const double pitch = 15.0 * M_PI / 180.0;
+Floor PitchedFloor(double pitch_deg = 15.0, double height_mm = 1400.0) {
+  const double pitch = pitch_deg * M_PI / 180.0;
   Floor f;
   f.up = Eigen::Vector3d(0, -std::cos(pitch), -std::sin(pitch));
   f.right = Eigen::Vector3d::UnitX();
   f.forward = f.up.cross(f.right).normalized();  // Away from the camera, along the floor.
   if (f.forward.z() < 0) f.forward = -f.forward;
-  f.offset_mm = 1400.0;
+  f.offset_mm = height_mm;
   return f;
 }
 
@@ -143,6 +145,73 @@ TEST(GroundPlaneEstimator, AnEstimatedTiltIsHeldAgainstDepthWander) {
   EXPECT_LT(AngleDeg(held, estimated), 1.5);
 }
 
+// The toes of a person standing 6 m from a level camera 0.8 m high wander ±300 mm along their
+// viewing rays (depth noise) until the floor is "estimated": a plane tilted towards the rays. Then
+// the person walks (feet swinging, no samples) to 4.5 m and on, in steps, to 2 m from the camera on
+// the true floor, where the tilted plane stands 170 mm to 0.5 m above it. Returns the final floor's angle to the
+// true one, degrees, and its height error where the walk ends, mm.
+std::pair<double, double> FloorAfterAFarStartAndAWalk(double refit_support_ratio) {
+  const Floor floor = PitchedFloor(0.0, 800.0);
+  GroundPlaneEstimatorOptions options;
+  options.refit_support_ratio = refit_support_ratio;
+  GroundPlaneEstimator estimator(options);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 10.0);
+  std::uniform_real_distribution<double> along_ray(-300.0, 300.0);
+  const std::array<double, kNumFootPoints> still = {0, 0, 0, 0};
+  const auto on_ray = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(p + along_ray(rng) * p.normalized());
+  };
+  int frame = 0;
+  for (; estimator.estimate().state != GroundState::kEstimated; ++frame) {
+    if (frame > 300) return {180.0, 1e9};  // Never estimated: the caller's checks fail.
+    estimator.Add(StandingPose(on_ray(floor.At(-150, 6000)), on_ray(floor.At(150, 6000)), floor.up),
+                  still, frame * kFrameUs);
+  }
+  for (int step = 0; step < 25; ++step) {  // 100 mm a step, each foot planted for 10 frames.
+    for (int i = 0; i < 10; ++i, ++frame) {
+      Joints3D pose = StandingPose(floor.At(-150, 4500 - 100 * step),
+                                   floor.At(150, 4500 - 100 * step - 50), floor.up);
+      for (auto& p : pose) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      estimator.Add(pose, still, frame * kFrameUs);
+    }
+  }
+  const GroundPlane& plane = *estimator.estimate().plane;
+  return {AngleDeg(plane.normal, floor.up), plane.HeightMm(floor.At(0, 2000))};
+}
+
+TEST(GroundPlaneEstimator, AFirstTiltIsCorrectedOnceTheFeetHaveWalkedOverTheFloor) {
+  // Refits only from the plane found so far (support ratio beyond reach): the first tilt stays,
+  // as it did on 05_01_walk, and the walk's end is far from that plane.
+  const auto [stuck_deg, stuck_mm] = FloorAfterAFarStartAndAWalk(1e9);
+  EXPECT_GT(stuck_deg, 2.0);
+  EXPECT_GT(std::abs(stuck_mm), 50.0);
+  const auto [angle_deg, height_mm] = FloorAfterAFarStartAndAWalk(1.5);
+  EXPECT_LT(angle_deg, 1.0);
+  EXPECT_NEAR(height_mm, 0.0, 15.0);
+}
+
+TEST(GroundPlaneEstimator, FeetLongerOnABoxThanOnTheFloorLeaveTheFloor) {
+  const Floor floor = PitchedFloor();
+  GroundPlaneEstimator estimator({});
+  std::mt19937 rng(13);
+  std::normal_distribution<double> noise(0.0, 15.0);
+  const std::array<double, kNumFootPoints> still = {0, 0, 0, 0};
+  const auto add = [&](int frame, const Eigen::Vector3d& lift) {
+    Joints3D pose =
+        StandingPose(floor.At(-150, 4000) + lift, floor.At(150, 4000) + lift, floor.up);
+    for (auto& p : pose) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    estimator.Add(pose, still, frame * kFrameUs);
+  };
+  for (int frame = 0; frame < 150; ++frame) add(frame, Eigen::Vector3d::Zero());
+  ASSERT_EQ(estimator.estimate().state, GroundState::kEstimated);
+  // Then both feet on a box 300 mm high, three times as long: the box top explains more samples
+  // but none of the floor's, so it is another level, not a better floor.
+  for (int frame = 150; frame < 600; ++frame) add(frame, 300.0 * floor.up);
+  EXPECT_LT(AngleDeg(estimator.estimate().plane->normal, floor.up), 3.0);
+  EXPECT_NEAR(estimator.estimate().plane->HeightMm(floor.At(0, 4000)), 0.0, 10.0);
+}
+
 TEST(GroundPlaneEstimator, MovingFeetAreNoEvidence) {
   const Floor floor = PitchedFloor();
   GroundPlaneEstimator estimator({});
@@ -162,6 +231,9 @@ TEST(GroundPlaneEstimator, OptionsAreValidated) {
   options.estimated_prior_variance_mm2 = -1.0;
   EXPECT_FALSE(options.Validate().ok());
   options.estimated_prior_variance_mm2 = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(options.Validate().ok());
+  options = {};
+  options.refit_support_ratio = 0.9;
   EXPECT_FALSE(options.Validate().ok());
 }
 
