@@ -12,6 +12,11 @@ namespace {
 
 // A leg counts as straight (for the up prior) when thigh and shank are within this angle.
 constexpr double kStraightLegMaxAngleRad = 20.0 * M_PI / 180.0;
+// ... and its neck-over-ankles direction counts only within this angle of the image's up (−y):
+// a camera is not rolled or pitched further than that, and a straight-legged body beyond it is
+// upside down or lying (a cartwheel's single inverted frame made the up prior, and with it the
+// floor, point 130° away on 005_06).
+constexpr double kMaxUpFromImageUpRad = 50.0 * M_PI / 180.0;
 
 bool LegStraight(const Joints3D& p, Joint hip, Joint knee, Joint ankle) {
   const Eigen::Vector3d thigh = p[knee] - p[hip], shank = p[ankle] - p[knee];
@@ -73,7 +78,9 @@ void GroundPlaneEstimator::Add(const Joints3D& pose_in_cam,
       LegStraight(pose_in_cam, kLeftHip, kLeftKnee, kLeftAnkle)) {
     const Eigen::Vector3d ankles = 0.5 * (pose_in_cam[kRightAnkle] + pose_in_cam[kLeftAnkle]);
     const Eigen::Vector3d up = pose_in_cam[kNeck] - ankles;
-    if (up.norm() > 1.0) up_sum_ += up.normalized();
+    if (up.norm() > 1.0 && -up.normalized().y() > std::cos(kMaxUpFromImageUpRad)) {
+      up_sum_ += up.normalized();
+    }
   }
 
   const Eigen::Vector3d up = estimate_.plane.has_value() ? estimate_.plane->normal : UpPrior();

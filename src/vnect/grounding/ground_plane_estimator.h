@@ -54,11 +54,11 @@ struct GroundPlaneEstimatorOptions {
 // Estimates the floor causally from the fitted feet (DESIGN.md "Ground plane"): foot points that
 // are still and lowest in their frame are floor candidates; a robust plane fit (iteratively
 // re-weighted, inliers within inlier_distance_mm) through them, regularised towards the body's
-// standing up direction (the mean neck-over-ankles direction of frames with straight legs), gives
-// the floor. The plane is the toe-joint plane (core/ground.h), so only toe joints are samples:
-// ankles lowered by an estimated standing height biased the plane by half that estimate's error
-// (34 mm too high on a dance clip, where it then held airborne feet). Refined as evidence
-// accumulates; all past samples count, so the estimate settles instead of wandering.
+// standing up direction (the mean neck-over-ankles direction of frames with straight legs, within
+// 50° of the image's up), gives the floor. The plane is the toe-joint plane (core/ground.h), so
+// only toe joints are samples: ankles lowered by an estimated standing height biased the plane by
+// half that estimate's error (34 mm too high on a dance clip, where it then held airborne feet).
+// Refined as evidence accumulates; all past samples count, so the estimate settles instead of wandering.
 // Thread-compatible.
 class GroundPlaneEstimator {
  public:
@@ -72,8 +72,8 @@ class GroundPlaneEstimator {
   // The floor so far: kEstimating (with a provisional plane once there are enough samples) or
   // kEstimated.
   const GroundEstimate& estimate() const { return estimate_; }
-  // The body's standing up direction so far (unit, camera space); −y before any straight-legged
-  // frame.
+  // The body's standing up direction so far (unit, camera space); −y before any upright,
+  // straight-legged frame.
   Eigen::Vector3d UpPrior() const;
 
   void Reset();

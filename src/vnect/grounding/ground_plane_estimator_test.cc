@@ -225,6 +225,21 @@ TEST(GroundPlaneEstimator, MovingFeetAreNoEvidence) {
   EXPECT_LT(AngleDeg(estimator.UpPrior(), floor.up), 1e-6);
 }
 
+TEST(GroundPlaneEstimator, AStraightLeggedBodyUpsideDownOrLyingIsNoUp) {
+  const Floor floor = PitchedFloor();
+  GroundPlaneEstimator estimator({});
+  const std::array<double, kNumFootPoints> moving = {900, 900, 900, 900};
+  // A handstand (a cartwheel's top) and a body lying along the camera's x axis, legs straight.
+  estimator.Add(StandingPose(floor.At(0, 4000), floor.At(300, 4000), -floor.up), moving, 0);
+  estimator.Add(StandingPose(floor.At(0, 4000), floor.At(0, 4300), Eigen::Vector3d::UnitX()),
+                moving, kFrameUs);
+  EXPECT_LT(AngleDeg(estimator.UpPrior(), -Eigen::Vector3d::UnitY()), 1e-6);
+  // Then one standing frame: its up is the prior.
+  estimator.Add(StandingPose(floor.At(0, 4000), floor.At(300, 4000), floor.up), moving,
+                2 * kFrameUs);
+  EXPECT_LT(AngleDeg(estimator.UpPrior(), floor.up), 1e-6);
+}
+
 TEST(GroundPlaneEstimator, OptionsAreValidated) {
   GroundPlaneEstimatorOptions options;
   EXPECT_TRUE(options.Validate().ok());
