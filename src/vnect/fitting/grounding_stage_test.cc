@@ -64,6 +64,32 @@ TEST_F(GroundingStageTest, EstimatesTheFloorThenHoldsPlantedFeetAndSetsTheDepth)
   EXPECT_GT((*last.joints_3d_world_mm)[kHeadTop].y(), 1500.0);
 }
 
+TEST_F(GroundingStageTest, AHeldFootMovesWithTheFloorsEstimate) {
+  auto stage = GroundingStage::Create(skeleton_, GroundingOptions()).value();
+  Eigen::Vector3d root = kRoot;
+  GroundedPose pose;
+  for (int frame = 0; frame < 240; ++frame) {
+    // Standing for 3 s, then the filtered feet settle 30 mm lower (within the plane fit's inlier
+    // distance, so the estimate follows them part of the way) while the contact holds.
+    const double drop_mm = frame < 90 ? 0.0 : std::min(30.0, 3.0 * (frame - 90));
+    root = 0.8 * root + 0.2 * NoisyRoot(-drop_mm);
+    pose = stage->Process(IdentityRotations(), root, frame * kFrameUs);
+    if (frame == 89) {
+      ASSERT_EQ(pose.ground.state, GroundState::kEstimated);
+      ASSERT_TRUE(pose.contacts[1]);
+    }
+  }
+  ASSERT_TRUE(pose.contacts[1]);
+  const GroundPlane& floor = *pose.ground.plane;
+  // The estimate moved down from where the toes first stood ...
+  const Eigen::Vector3d first_toe = ForwardKinematics(skeleton_, IdentityRotations(), kRoot)[kRightToe];
+  std::printf("floor moved %.1f mm, held toe %.1f mm above it\n", floor.HeightMm(first_toe),
+              floor.HeightMm(pose.joints_3d_global_mm[kRightToe]));
+  EXPECT_GT(floor.HeightMm(first_toe), 5.0);
+  // ... and the held toe stands on it, not on the floor as it was when the lock began.
+  EXPECT_NEAR(floor.HeightMm(pose.joints_3d_global_mm[kRightToe]), 0.0, 3.0);
+}
+
 TEST_F(GroundingStageTest, AJumpIsNotHeld) {
   GroundingOptions options;
   options.given_floor = floor_;
