@@ -30,7 +30,6 @@ SkeletonTrackerOptions CnnTrackerOptions(Smoothing smoothing) {
   options.grounding.ray_anchor_follow_s = 0.1;
   options.grounding.solver.ray_weight = 100.0;
   options.grounding.only_seen_feet = true;
-  options.grounding.solver.legs_only = true;
   // The floor's tilt held to its first estimate unless the planted toes spread over more than
   // about 0.85 m (ground_plane_estimator.h): the normal moved up to 8° after "estimated" on the
   // shared videos, < 1.4° with this (docs/fitting.md, "Grounding"). Held, it can be estimated
