@@ -234,10 +234,13 @@ void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor
       ++lock.frames;
       lock.anchor = lock.anchor_sum / lock.frames;
     }
-    // Anchors are on the floor; when its estimate moves (a refit), they move with it. A lock drawn
-    // on a first floor 150 mm too high held its foot there after the refit had found the floor,
-    // and the root with it (005_06 at the `half` noise: global error 100 mm against 17 unlocked).
-    lock.anchor -= (floor.HeightMm(lock.anchor) - standing_height_mm_[i]) * floor.normal;
+    // Averaged anchors are on the floor as it was when they were drawn; when its estimate moves (a
+    // refit), they move with it. A lock drawn on a first floor 150 mm too high held its foot there
+    // after the refit had found the floor, and the root with it (005_06 at the `half` noise: global
+    // error 100 mm against 17 unlocked). Ray anchors follow the floor already, through on_ray.
+    if (!options_.anchors_on_rays) {
+      lock.anchor -= (floor.HeightMm(lock.anchor) - standing_height_mm_[i]) * floor.normal;
+    }
     target.anchors_mm[i] = lock.anchor;
     target.lock_blend[i] =
         options_.blend_in_s > 0.0 ? std::min(1.0, (lock.held_s + dt_s) / options_.blend_in_s) : 1.0;
