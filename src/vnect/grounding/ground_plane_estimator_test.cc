@@ -1,6 +1,8 @@
 #include "vnect/grounding/ground_plane_estimator.h"
 
+#include <functional>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <random>
 
@@ -34,6 +36,18 @@ Joints3D StandingPose(const Eigen::Vector3d& right_toe, const Eigen::Vector3d& l
 
 double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// Adds still frames of pose() until the floor is "estimated": the number of frames added, or none
+// if 300 were not enough.
+std::optional<int> AddUntilEstimated(GroundPlaneEstimator& estimator,
+                                     const std::function<Joints3D()>& pose) {
+  const std::array<double, kNumFootPoints> still = {0, 0, 0, 0};
+  for (int frame = 0; frame <= 300; ++frame) {
+    if (estimator.estimate().state == GroundState::kEstimated) return frame;
+    estimator.Add(pose(), still, frame * kFrameUs);
+  }
+  return std::nullopt;
 }
 
 // A camera `height_mm` above the floor pitched down by `pitch_deg`: the true floor, and a basis on
@@ -115,13 +129,13 @@ Eigen::Vector3d NormalAfterDepthWander(const Floor& floor, double estimated_prio
   std::normal_distribution<double> noise(0.0, 10.0);
   std::uniform_real_distribution<double> depth(-150.0, 150.0);
   const std::array<double, kNumFootPoints> still = {0, 0, 0, 0};
-  int frame = 0;
-  for (; estimator.estimate().state != GroundState::kEstimated; ++frame) {
-    if (frame > 300) return Eigen::Vector3d::Zero();  // Never estimated: the caller's checks fail.
+  const std::optional<int> estimated_after = AddUntilEstimated(estimator, [&] {
     Joints3D pose = StandingPose(floor.At(-150, 4000), floor.At(150, 4000), floor.up);
     for (auto& p : pose) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    estimator.Add(pose, still, frame * kFrameUs);
-  }
+    return pose;
+  });
+  if (!estimated_after.has_value()) return Eigen::Vector3d::Zero();  // The caller's checks fail.
+  int frame = *estimated_after;
   *estimated_normal = estimator.estimate().plane->normal;
   for (int end = frame + 300; frame < end; ++frame) {
     const double dz = depth(rng);
@@ -148,8 +162,8 @@ TEST(GroundPlaneEstimator, AnEstimatedTiltIsHeldAgainstDepthWander) {
 // The toes of a person standing 6 m from a level camera 0.8 m high wander ±300 mm along their
 // viewing rays (depth noise) until the floor is "estimated": a plane tilted towards the rays. Then
 // the person walks (feet swinging, no samples) to 4.5 m and on, in steps, to 2 m from the camera on
-// the true floor, where the tilted plane stands 170 mm to 0.5 m above it. Returns the final floor's angle to the
-// true one, degrees, and its height error where the walk ends, mm.
+// the true floor, where the tilted plane stands 170 mm to 0.5 m above it. Returns the final
+// floor's angle to the true one, degrees, and its height error where the walk ends, mm.
 std::pair<double, double> FloorAfterAFarStartAndAWalk(double refit_support_ratio) {
   const Floor floor = PitchedFloor(0.0, 800.0);
   GroundPlaneEstimatorOptions options;
@@ -162,12 +176,11 @@ std::pair<double, double> FloorAfterAFarStartAndAWalk(double refit_support_ratio
   const auto on_ray = [&](const Eigen::Vector3d& p) {
     return Eigen::Vector3d(p + along_ray(rng) * p.normalized());
   };
-  int frame = 0;
-  for (; estimator.estimate().state != GroundState::kEstimated; ++frame) {
-    if (frame > 300) return {180.0, 1e9};  // Never estimated: the caller's checks fail.
-    estimator.Add(StandingPose(on_ray(floor.At(-150, 6000)), on_ray(floor.At(150, 6000)), floor.up),
-                  still, frame * kFrameUs);
-  }
+  const std::optional<int> estimated_after = AddUntilEstimated(estimator, [&] {
+    return StandingPose(on_ray(floor.At(-150, 6000)), on_ray(floor.At(150, 6000)), floor.up);
+  });
+  if (!estimated_after.has_value()) return {180.0, 1e9};  // The caller's checks fail.
+  int frame = *estimated_after;
   for (int step = 0; step < 25; ++step) {  // 100 mm a step, each foot planted for 10 frames.
     for (int i = 0; i < 10; ++i, ++frame) {
       Joints3D pose = StandingPose(floor.At(-150, 4500 - 100 * step),
