@@ -1,5 +1,6 @@
 #include "vnect/geometry/floor_frame.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -60,6 +61,17 @@ StatusOr<GroundPlane> ToePlaneFromFloor(const GroundPlane& floor) {
   GroundPlane toe_plane = floor;
   toe_plane.offset_mm -= kToeJointHeightMm;
   return toe_plane;
+}
+
+CameraPoseOverFloor CameraPoseOverToePlane(const GroundPlane& toe_plane) {
+  // GroundFromCameraPose's normal (0, −cos p, −sin p), turned about the camera's z by the roll.
+  const Eigen::Vector3d& n = toe_plane.normal;
+  CameraPoseOverFloor pose;
+  pose.height_mm = toe_plane.offset_mm + kToeJointHeightMm;
+  pose.pitch_deg = std::asin(std::clamp(-n.z(), -1.0, 1.0)) * 180.0 / M_PI;
+  // Rolled right side down, the camera's x axis points partly down: up · x = −sin(roll).
+  pose.roll_deg = std::atan2(-n.x(), -n.y()) * 180.0 / M_PI;
+  return pose;
 }
 
 StatusOr<GroundPlane> MakeGroundPlane(const Eigen::Vector3d& normal, double offset_mm) {

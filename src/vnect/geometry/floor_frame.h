@@ -34,6 +34,18 @@ StatusOr<GroundPlane> ToePlaneFromFloor(const GroundPlane& floor);
 // where the floor is: callers that want the toe-joint plane (core/ground.h) raise it.
 StatusOr<GroundPlane> GroundFromCameraPose(double camera_height_mm, double pitch_deg);
 
+// Where a camera stands over a toe-joint plane (core/ground.h), the inverse of
+// ToePlaneFromCameraPose: its centre's height above the real floor (the plane lowered by
+// kToeJointHeightMm), mm; its downward pitch and its roll (positive: the image's right side down),
+// degrees. What a run's summary reports of an estimated floor, in the form
+// --camera-height-mm/--camera-pitch-deg take.
+struct CameraPoseOverFloor {
+  double height_mm = 0.0;
+  double pitch_deg = 0.0;
+  double roll_deg = 0.0;
+};
+CameraPoseOverFloor CameraPoseOverToePlane(const GroundPlane& toe_plane);
+
 // A plane from any normal and offset (normalised; the normal turned to point up, i.e. towards the
 // camera's −y half-space, with the offset negated with it). Fails for a non-finite or near-zero
 // normal or a non-finite offset: such a "floor" is not a plane; and for a normal within 8° of the

@@ -1,5 +1,7 @@
 #include "vnect/geometry/floor_frame.h"
 
+#include <utility>
+
 #include <gtest/gtest.h>
 
 namespace vnect {
@@ -40,6 +42,21 @@ TEST(FloorFrame, ToePlaneIsTheFloorRaisedByTheToeJoints) {
   const Eigen::Vector3d p(100.0, 800.0, 3000.0);
   EXPECT_NEAR(floor.HeightMm(p) - toes.HeightMm(p), kToeJointHeightMm, 1e-9);
   EXPECT_FALSE(ToePlaneFromCameraPose(10.0, 0.0).ok());
+}
+
+TEST(FloorFrame, TheCameraPoseOverAToePlaneIsWhatMadeIt) {
+  for (const auto& [height_mm, pitch_deg] : {std::pair{1500.0, 20.0}, std::pair{900.0, -5.0}}) {
+    const CameraPoseOverFloor pose =
+        CameraPoseOverToePlane(ToePlaneFromCameraPose(height_mm, pitch_deg).value());
+    EXPECT_NEAR(pose.height_mm, height_mm, 1e-9);
+    EXPECT_NEAR(pose.pitch_deg, pitch_deg, 1e-9);
+    EXPECT_NEAR(pose.roll_deg, 0.0, 1e-9);
+  }
+  // Rolled 10° (the image's right side down): the floor's up leans towards the image's −x.
+  const double roll = 10.0 * M_PI / 180.0;
+  const GroundPlane rolled{Eigen::Vector3d(-std::sin(roll), -std::cos(roll), 0.0), 1200.0};
+  EXPECT_NEAR(CameraPoseOverToePlane(rolled).roll_deg, 10.0, 1e-9);
+  EXPECT_NEAR(CameraPoseOverToePlane(rolled).height_mm, 1200.0 + kToeJointHeightMm, 1e-9);
 }
 
 TEST(FloorFrame, RejectsImpossibleCameraPosesAndDegeneratePlanes) {
