@@ -17,6 +17,7 @@
 #include "vnect/io/bvh_writer.h"
 #include "vnect/io/observation_jsonl.h"
 #include "vnect/io/pose_jsonl.h"
+#include "vnect/output/floor_summary.h"
 #include "vnect/skeleton/hand_topology.h"
 
 namespace vnect::app {
@@ -233,13 +234,18 @@ int RunFit(int argc, char** argv) {
     if (!status.ok()) return Fail(status);
   }
   int tracked = 0;
-  for (const SkeletonPose& pose : poses) tracked += pose.state != TrackingState::kUntracked;
+  FloorSummary floor;
+  for (const SkeletonPose& pose : poses) {
+    if (pose.state == TrackingState::kUntracked) continue;
+    ++tracked;
+    floor.Note(pose.frame, pose.ground);
+  }
   std::string outputs = out_path;
   for (const std::string& path : {bvh_path, gltf_path, vrma_path}) {
     if (!path.empty()) outputs += ", " + path;
   }
-  std::fprintf(stderr, "vnect fit: %zu frames (%d with a person) -> %s\n", poses.size(), tracked,
-               outputs.c_str());
+  std::fprintf(stderr, "vnect fit: %zu frames (%d with a person) -> %s\n%s", poses.size(), tracked,
+               outputs.c_str(), floor.Line().c_str());
   return 0;
 }
 

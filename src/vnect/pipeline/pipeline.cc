@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -11,7 +10,6 @@
 #include <utility>
 
 #include "vnect/core/stopwatch.h"
-#include "vnect/geometry/floor_frame.h"
 #include "vnect/pipeline/bounded_queue.h"
 #include "vnect/pipeline/worker_pool.h"
 
@@ -64,33 +62,6 @@ Status CatchExceptions(const std::string& what, Body&& body) {
   }
 }
 
-void AppendFloorLine(std::string& out, const PipelineSummary& summary) {
-  if (!summary.grounded) return;
-  char line[320];
-  if (!summary.floor.has_value()) {
-    out += "floor: never estimated (no foot stood still long enough): no world joints, the BVH in "
-           "the camera's frame\n";
-    return;
-  }
-  const CameraPoseOverFloor camera = CameraPoseOverToePlane(*summary.floor->plane);
-  // + 0.0: no "-0.0" for a level camera.
-  const double pitch_deg = std::round(camera.pitch_deg * 10.0) / 10.0 + 0.0;
-  const double roll_deg = std::round(camera.roll_deg * 10.0) / 10.0 + 0.0;
-  if (summary.floor->state == GroundState::kGiven) {
-    std::snprintf(line, sizeof(line),
-                  "floor: given: the camera %.0f mm above it, pitched down %.1f°, rolled %.1f°\n",
-                  camera.height_mm, pitch_deg, roll_deg);
-  } else {
-    std::snprintf(line, sizeof(line),
-                  "floor: estimated from frame %lld: the camera %.0f mm above it, pitched down "
-                  "%.1f°, rolled %.1f° (--camera-height-mm %.0f --camera-pitch-deg %.1f gives it "
-                  "to another run)\n",
-                  static_cast<long long>(*summary.floor_known_from_frame), camera.height_mm,
-                  pitch_deg, roll_deg, camera.height_mm, pitch_deg);
-  }
-  out += line;
-}
-
 void AppendStageLine(std::string& out, const char* name, const LatencyStats& stats) {
   char line[128];
   std::snprintf(line, sizeof(line), "  %-10s %8.2f %8.2f %8.2f\n", name,
@@ -127,15 +98,8 @@ Status PipelineOptions::Validate() const {
 }
 
 void PipelineSummary::NoteFloor(const FrameResult& result) {
-  // The first person (in the regressor's order) whose floor is known.
   for (const PersonResult& person : result.people) {
-    const std::optional<GroundEstimate>& ground = person.pose.ground;
-    if (!ground.has_value()) continue;
-    grounded = true;
-    if (ground->state == GroundState::kEstimating || !ground->plane.has_value()) continue;
-    if (!floor_known_from_frame.has_value()) floor_known_from_frame = result.frame.index;
-    floor = ground;
-    return;
+    if (floor.Note(result.frame.index, person.pose.ground)) return;
   }
 }
 
@@ -152,7 +116,7 @@ std::string PipelineSummary::Report() const {
   std::snprintf(line, sizeof(line), "throughput %.1f frames/s (%.2f s wall)\n",
                 frames_per_second(), wall_us / 1e6);
   out += line;
-  AppendFloorLine(out, *this);
+  out += floor.Line();
   out += "  stage        p50 ms   p99 ms  mean ms\n";
   AppendStageLine(out, "decode", decode);
   AppendStageLine(out, "cnn", regressor);

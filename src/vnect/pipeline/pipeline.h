@@ -4,12 +4,11 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 
-#include "vnect/core/ground.h"
 #include "vnect/core/status.h"
 #include "vnect/output/frame_result.h"
+#include "vnect/output/floor_summary.h"
 #include "vnect/output/frame_sink.h"
 #include "vnect/pipeline/frame_processor.h"
 #include "vnect/pipeline/latency_stats.h"
@@ -44,15 +43,11 @@ struct PipelineSummary {
   int64_t losses = 0;          // Times a person was lost after being tracked.
   int64_t wall_us = 0;         // From the first decode to the last sink call.
   LatencyStats decode, regressor, hands, back_end, sink, latency;  // hands: --hands only.
-  // The floor (docs/fitting.md, "Grounding"), of the first person in a frame who has one known
-  // (estimated or given): the first frame it was known in and the last known estimate. `grounded`:
-  // some tracked pose carried a ground estimate at all (the back end's grounding is on).
-  bool grounded = false;
-  std::optional<int64_t> floor_known_from_frame;
-  std::optional<GroundEstimate> floor;
+  // The floor of the first person in a frame who has one known (estimated or given).
+  FloorSummary floor;
 
   double frames_per_second() const { return wall_us > 0 ? frames * 1e6 / wall_us : 0.0; }
-  // Notes a frame's floor into grounded, floor_known_from_frame and floor.
+  // Notes a frame's floor into `floor`.
   void NoteFloor(const FrameResult& result);
   // Multi-line text: counts, throughput, the floor (where the camera stands over it, in the form
   // --camera-height-mm/--camera-pitch-deg take), per-stage p50/p99.

@@ -214,36 +214,20 @@ TEST(Pipeline, FileSourceGivesEveryFrameInOrderWithItsPeople) {
   EXPECT_NE(summary.Report().find("tracked 25"), std::string::npos) << summary.Report();
 }
 
-// The summary says whether and from when the floor was known, and where the camera stands over
-// it in the flags that give a floor to another run.
-TEST(PipelineSummary, ReportsTheFloorAndTheCameraOverIt) {
-  const auto frame_with = [](int64_t index, std::optional<GroundEstimate> ground) {
-    FrameResult result;
-    result.frame.index = index;
+// The summary's floor line is the first person's (in the regressor's order) whose floor is known.
+TEST(PipelineSummary, ReportsTheFirstKnownFloorOfAFrame) {
+  FrameResult result;
+  result.frame.index = 3;
+  for (const GroundState state : {GroundState::kEstimating, GroundState::kGiven}) {
     PersonResult person;
     person.pose.state = TrackingState::kTracked;
-    person.pose.ground = ground;
+    person.pose.ground = GroundEstimate{state, ToePlaneFromCameraPose(1400.0, 10.0).value()};
     result.people.push_back(person);
-    return result;
-  };
-  const GroundPlane toes = ToePlaneFromCameraPose(1400.0, 10.0).value();
+  }
   PipelineSummary summary;
-  summary.NoteFloor(FrameResult());  // Nobody in view.
-  EXPECT_EQ(summary.Report().find("floor"), std::string::npos) << summary.Report();
-  summary.NoteFloor(frame_with(0, GroundEstimate{GroundState::kEstimating, toes}));  // Provisional.
-  EXPECT_NE(summary.Report().find("floor: never estimated"), std::string::npos) << summary.Report();
-  summary.NoteFloor(frame_with(7, GroundEstimate{GroundState::kEstimated, toes}));
-  summary.NoteFloor(frame_with(8, GroundEstimate{GroundState::kEstimated, toes}));
-  EXPECT_EQ(summary.floor_known_from_frame, 7);
-  EXPECT_NE(summary.Report().find("floor: estimated from frame 7: the camera 1400 mm above it, "
-                                  "pitched down 10.0°, rolled 0.0° (--camera-height-mm 1400 "
-                                  "--camera-pitch-deg 10.0"),
-            std::string::npos)
+  summary.NoteFloor(result);
+  EXPECT_NE(summary.Report().find("floor: given: the camera 1400 mm above it"), std::string::npos)
       << summary.Report();
-  PipelineSummary given;
-  given.NoteFloor(frame_with(0, GroundEstimate{GroundState::kGiven, toes}));
-  EXPECT_NE(given.Report().find("floor: given: the camera 1400 mm above it"), std::string::npos)
-      << given.Report();
 }
 
 // The refinement of frame t runs on a thread of its own, beside the first stage of t + 1, and
