@@ -205,6 +205,37 @@ TEST(SlowWalkTowardsTheCamera, AFirstFloorTiltIsCorrected) {
   EXPECT_LE(3.0 * c.fit.accel_error_mm_per_frame2, c.raw.accel_error_mm_per_frame2);
 }
 
+// The skeleton's height over the clip's stature after `vnect fit --person-height-mm <factor ×
+// stature> --camera-height-mm … --camera-pitch-deg …` (the true floor given) on a synthesized clip,
+// with or without --height-from-floor.
+double FittedHeightRatio(const std::string& clip_path, double factor, bool height_from_floor) {
+  auto clip = LoadMocapClip(clip_path);
+  CHECK(clip.ok()) << clip.status().ToString();
+  auto sequence = Synthesize(*clip, SynthOptions());
+  CHECK(sequence.ok()) << sequence.status().ToString();
+  SkeletonTrackerOptions options;
+  options.camera = sequence->camera;
+  options.person_height_mm = factor * sequence->stature_mm;
+  options.calibration_keeps_observed_scale = false;
+  options.grounding.given_floor = sequence->floor_in_cam;  // The toe-joint plane.
+  options.height_from_given_floor = height_from_floor;
+  auto tracker = SkeletonTracker::Create(options).value();
+  const size_t calibration = std::min<size_t>(100, sequence->observations.size());
+  CHECK(tracker->CalibrateFrom(std::span(sequence->observations.data(), calibration)).ok());
+  for (const Observation& o : sequence->observations) CHECK(tracker->Process(o).ok());
+  return tracker->skeleton().HeightMm() / sequence->stature_mm;
+}
+
+TEST(HeightFromAGivenFloor, AHeightTenPercentOffIsMeasuredOnTheFloor) {
+  const std::string clip = std::string(VNECT_DATA_DIR) + "/bvh/more/cmu_iclone_ccrig/002_05.bvh";
+  for (const double factor : {0.9, 1.1}) {
+    EXPECT_NEAR(FittedHeightRatio(clip, factor, /*height_from_floor=*/false), factor, 0.005);
+    const double measured = FittedHeightRatio(clip, factor, /*height_from_floor=*/true);
+    std::printf("given %.1f x the stature: %.4f\n", factor, measured);
+    EXPECT_NEAR(measured, 1.0, 0.02) << factor;
+  }
+}
+
 // Issue 13's per-clip thresholds at the default noise, on three long clips with feet on the floor
 // for most of their frames (CMU 01_01 and 002_05, the Bandai dance): global MPJPE and root depth
 // <= 0.8 x raw, accel. <= raw / 3, PCK >= raw, constant bones and FS <= 25 mm/frame on each; the

@@ -100,6 +100,11 @@ int RunFit(int argc, char** argv) {
   app.add_option("--camera-pitch-deg", camera_pitch_deg, "the camera's downward pitch, degrees")
       ->needs(height_of_camera);
   height_of_camera->needs("--camera-pitch-deg");
+  bool height_from_floor = false;
+  app.add_flag("--height-from-floor", height_from_floor,
+               "measure the person's height from the known floor (--camera-height-mm and "
+               "--camera-pitch-deg, or the camera file's floor) and rescale the skeleton to it "
+               "once known");
   app.add_flag("--no-grounding", no_grounding,
                "no floor, foot contacts or foot locking: the filtered fit as it is");
   CLI11_PARSE(app, argc, argv);
@@ -185,6 +190,7 @@ int RunFit(int argc, char** argv) {
     options.calibration_keeps_observed_scale = height_option->count() == 0;
     options.grounding.enabled = !no_grounding;
     options.grounding.given_floor = *given_floor;
+    options.height_from_given_floor = height_from_floor;
     options.pose_prior.lower_body = *lower_body_pose;
     options.hands.enabled = fit_hands;
     auto tracker = SkeletonTracker::Create(options);

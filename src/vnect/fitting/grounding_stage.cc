@@ -132,6 +132,8 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   }
   if (!options_.given_floor.has_value()) {
     estimator_.Add(filtered, speeds, timestamp_us);
+  } else if (options_.measure_person_scale && !person_scale_.has_value()) {
+    MeasurePersonScale(filtered, speeds, timestamp_us);
   }
   out.ground = Ground();
   if (out.ground.state == GroundState::kEstimating) {
@@ -152,6 +154,21 @@ GroundedPose GroundingStage::Process(const JointRotations& rotations, const Eige
   out.joints_3d_world_mm = world;
   out.world_from_camera = floor_from_camera;
   return out;
+}
+
+void GroundingStage::MeasurePersonScale(const Joints3D& filtered,
+                                        const std::array<double, kNumFootPoints>& speeds,
+                                        int64_t timestamp_us) {
+  const GroundPlane& floor = *options_.given_floor;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int i : kToeFootPoints) lowest = std::min(lowest, floor.HeightMm(filtered[kFootJoints[i]]));
+  for (int i : kToeFootPoints) {
+    const Eigen::Vector3d& toe = filtered[kFootJoints[i]];
+    if (!(speeds[i] < options_.estimator.still_speed_mm_per_s)) continue;
+    if (floor.HeightMm(toe) > lowest + options_.estimator.lowest_margin_mm) continue;
+    height_from_floor_.Add(floor, toe, timestamp_us);
+  }
+  person_scale_ = height_from_floor_.Scale();
 }
 
 void GroundingStage::HoldFeet(const Joints3D& filtered, const GroundPlane& floor, double dt_s,

@@ -11,6 +11,7 @@
 #include "vnect/core/ground.h"
 #include "vnect/core/status.h"
 #include "vnect/fitting/foot_lock_solver.h"
+#include "vnect/fitting/height_from_floor.h"
 #include "vnect/grounding/foot_contact_detector.h"
 #include "vnect/grounding/ground_plane_estimator.h"
 #include "vnect/skeleton/kinematics.h"
@@ -24,6 +25,10 @@ struct GroundingOptions {
   // Off: the floor, contacts and world joints are still estimated and output, but the pose is
   // published as filtered, without the foot-lock solve.
   bool lock_feet = true;
+  // With a given floor: measure the person's size from it (HeightFromFloor) on the still, lowest
+  // toes (the floor estimator's sample rule: their heights over the given floor cannot say which
+  // are planted while the size is wrong, a skeleton too small floats its feet); PersonScale().
+  bool measure_person_scale = false;
   // On (`vnect run`): a foot point the network does not see (Process's `seen`) is neither a floor
   // sample nor ever in contact, so no lock holds it. Its place is the pose prior's guess (a leg
   // below the frame's edge): locking it held an invented foot on a floor estimated from invented
@@ -121,6 +126,9 @@ class GroundingStage {
   void Reset();
   // A new skeleton (calibration): standing heights change; contacts end.
   void SetSkeleton(const Skeleton& skeleton);
+  // With measure_person_scale: the person's size over the skeleton's, once known (it is then no
+  // longer measured).
+  std::optional<double> PersonScale() const { return person_scale_; }
 
  private:
   GroundingStage(const Skeleton& skeleton, const GroundingOptions& options,
@@ -130,6 +138,9 @@ class GroundingStage {
   // releases, the root correction; replaces out's pose with the solve's.
   void HoldFeet(const Joints3D& filtered, const GroundPlane& floor, double dt_s, GroundedPose* out);
   GroundEstimate Ground() const;
+  // HeightFromFloor on this frame's still, lowest toes over the given floor.
+  void MeasurePersonScale(const Joints3D& filtered, const std::array<double, kNumFootPoints>& speeds,
+                          int64_t timestamp_us);
 
   GroundingOptions options_;
   Skeleton skeleton_;
@@ -157,6 +168,8 @@ class GroundingStage {
   bool has_previous_ = false;
   int64_t previous_us_ = 0;
   std::optional<Eigen::Vector3d> world_origin_in_cam_;  // The first tracked pelvis.
+  HeightFromFloor height_from_floor_;
+  std::optional<double> person_scale_;
 };
 
 }  // namespace vnect::fitting

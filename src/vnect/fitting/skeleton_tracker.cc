@@ -27,6 +27,11 @@ Status SkeletonTrackerOptions::Validate() const {
   VNECT_RETURN_IF_ERROR(global_filter.Validate().WithContext("global_filter"));
   VNECT_RETURN_IF_ERROR(root_filter.Validate().WithContext("root_filter"));
   VNECT_RETURN_IF_ERROR(grounding.Validate());
+  if (height_from_given_floor && !(grounding.enabled && grounding.given_floor.has_value())) {
+    return InvalidArgumentError(
+        "the height from the floor needs a given floor (the camera's height and pitch, or the "
+        "camera file's floor) and grounding on");
+  }
   VNECT_RETURN_IF_ERROR(pose_prior.Validate().WithContext("pose_prior"));
   VNECT_RETURN_IF_ERROR(hands.Validate());
   return fitter.Validate();
@@ -43,8 +48,9 @@ StatusOr<std::unique_ptr<SkeletonTracker>> SkeletonTracker::Create(
   }
   std::unique_ptr<SkeletonTracker> tracker(new SkeletonTracker(options, skeleton));
   if (options.grounding.enabled) {
-    VNECT_ASSIGN_OR_RETURN(tracker->grounding_,
-                           fitting::GroundingStage::Create(skeleton, options.grounding));
+    fitting::GroundingOptions grounding = options.grounding;
+    grounding.measure_person_scale = options.height_from_given_floor;
+    VNECT_ASSIGN_OR_RETURN(tracker->grounding_, fitting::GroundingStage::Create(skeleton, grounding));
   }
   if (options.hands.enabled) {
     VNECT_ASSIGN_OR_RETURN(tracker->hands_,
@@ -115,6 +121,26 @@ Status SkeletonTracker::UseSkeleton(const Skeleton& skeleton) {
   if (grounding_ != nullptr) grounding_->SetSkeleton(skeleton);
   if (hands_ != nullptr) hands_->SetBodySkeleton(skeleton);
   Reset();
+  return OkStatus();
+}
+
+void SkeletonTracker::ReplaceSkeletonMidStream(const Skeleton& skeleton) {
+  skeleton_ = skeleton;
+  fitter_->SetSkeleton(skeleton);
+  if (grounding_ != nullptr) grounding_->SetSkeleton(skeleton);
+  if (hands_ != nullptr) hands_->SetBodySkeleton(skeleton);
+  global_filter_.Reset();
+  root_filter_.Reset();
+}
+
+Status SkeletonTracker::RescaleToMeasuredHeight() {
+  const std::optional<double> scale = grounding_->PersonScale();
+  if (!scale.has_value()) return OkStatus();
+  rescaled_to_floor_ = true;
+  // P^L keeps its ratio to the skeleton (E_IK): scaled with it where it is used as is.
+  if (observed_scale_.has_value()) *observed_scale_ *= *scale;
+  VNECT_ASSIGN_OR_RETURN(const Skeleton scaled, skeleton_.ScaledToHeight(skeleton_.HeightMm() * *scale));
+  ReplaceSkeletonMidStream(scaled);
   return OkStatus();
 }
 
@@ -234,13 +260,8 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& given) {
       VNECT_ASSIGN_OR_RETURN(const Skeleton calibrated,
                              FinishCalibration(*calibrator_, &observed_scale));
       calibrator_.reset();
-      skeleton_ = calibrated;
       observed_scale_ = observed_scale;
-      fitter_->SetSkeleton(calibrated);
-      if (grounding_ != nullptr) grounding_->SetSkeleton(calibrated);
-      if (hands_ != nullptr) hands_->SetBodySkeleton(calibrated);
-      global_filter_.Reset();
-      root_filter_.Reset();
+      ReplaceSkeletonMidStream(calibrated);
     }
   }
 
@@ -294,6 +315,10 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& given) {
     pose.contacts = grounded.contacts;
     pose.joints_3d_world_mm = grounded.joints_3d_world_mm;
     pose.world_from_camera = grounded.world_from_camera;
+    // For the next frame: this one's pose is made with the skeleton it was fitted with.
+    if (options_.height_from_given_floor && !rescaled_to_floor_) {
+      VNECT_RETURN_IF_ERROR(RescaleToMeasuredHeight());
+    }
   }
   pose.state = TrackingState::kTracked;
   pose.joints_3d_global_mm = BodyJoints(ForwardKinematics(skeleton_, rotations, root));

@@ -64,6 +64,11 @@ struct SkeletonTrackerOptions {
   fitting::SkeletonFitterOptions fitter;
   // The ground plane, foot contacts and foot locking after the filters (fitting/grounding_stage.h).
   fitting::GroundingOptions grounding;
+  // With a given floor (grounding.given_floor): the person's size is measured from it
+  // (fitting/height_from_floor.h) and the skeleton rescaled to it once, when known (the fit
+  // re-initialises, as at the end of a streaming calibration). person_height_mm is then only the
+  // first guess.
+  bool height_from_given_floor = false;
   // What holds the joints the network does not see (partial views: `--lower-body`).
   fitting::PosePriorOptions pose_prior;
   // The fingers (issue 9; fitting/hand_tracker.h): off by default, and then nothing of the body's
@@ -109,6 +114,11 @@ class SkeletonTracker {
   explicit SkeletonTracker(const SkeletonTrackerOptions& options, const Skeleton& skeleton);
   Status EnsureCamera(const Observation& observation);
   Status UseSkeleton(const Skeleton& skeleton);
+  // A new skeleton while tracking (the end of a streaming calibration, a height measured from the
+  // floor): the fit, the grounding and the hands take it; the P^G and root filters start again.
+  void ReplaceSkeletonMidStream(const Skeleton& skeleton);
+  // The skeleton rescaled by the person's size measured on the given floor, once known.
+  Status RescaleToMeasuredHeight();
   // The calibrated skeleton (rescaled unless calibration_keeps_observed_scale), and in
   // *observed_scale the factor that brings P^L to it.
   StatusOr<Skeleton> FinishCalibration(const SkeletonCalibrator& calibrator,
@@ -132,6 +142,7 @@ class SkeletonTracker {
   // was placed that much too close. Retargeting stays only for the default proportions.
   std::optional<double> observed_scale_;
   std::unique_ptr<fitting::GroundingStage> grounding_;  // Null when grounding is off.
+  bool rescaled_to_floor_ = false;  // height_from_given_floor: the measured height is applied.
   std::unique_ptr<fitting::HandTracker> hands_;          // Null when the hands are off.
   bool has_previous_ = false;
   int64_t previous_timestamp_us_ = 0;

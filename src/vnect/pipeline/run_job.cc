@@ -68,6 +68,11 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& requested)
   VNECT_ASSIGN_OR_RETURN(const std::optional<GroundPlane> given_floor,
                          GivenToePlane(options.camera_path, options.camera_height_mm,
                                        options.camera_pitch_deg));
+  if (options.height_from_floor && !given_floor.has_value()) {
+    return InvalidArgumentError(
+        "--height-from-floor needs a known floor: --camera-height-mm and --camera-pitch-deg, or a "
+        "floor in the --camera file");
+  }
 
   // Cheap checks first: the input, the camera file, the outputs; then the networks.
   VNECT_ASSIGN_OR_RETURN(job->source_, OpenFrameSource(options.input, options.source));
@@ -102,6 +107,7 @@ StatusOr<std::unique_ptr<RunJob>> RunJob::Create(const RunJobOptions& requested)
   tracker_options.person_height_mm = options.person_height_mm;
   tracker_options.calibration_frames = options.calibration_frames;
   tracker_options.grounding.given_floor = given_floor;
+  tracker_options.height_from_given_floor = options.height_from_floor;
   tracker_options.grounding.lock_feet = options.lock_feet;
   tracker_options.pose_prior = options.pose_prior;
   // The regressor's hand landmarks are fitted as fingers (docs/fitting.md, "Fingers").

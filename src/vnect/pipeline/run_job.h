@@ -39,6 +39,10 @@ struct RunJobOptions {
   // one estimated from the feet. Both or neither.
   std::optional<double> camera_height_mm;
   std::optional<double> camera_pitch_deg;
+  // Measure the person's height from the given floor and rescale the skeleton to it once known
+  // (--height-from-floor; SkeletonTrackerOptions::height_from_given_floor): person_height_mm is
+  // then the first guess. Needs a given floor.
+  bool height_from_floor = false;
   // Hold planted feet on the floor with the foot-lock solve (--no-lock-feet turns it off;
   // cnn_tracker_options.cc).
   bool lock_feet = true;
