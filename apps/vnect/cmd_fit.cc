@@ -1,6 +1,7 @@
 // `vnect fit`: the kinematic back end (paper §4.2) on a file of per-frame observations.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -181,6 +182,7 @@ int RunFit(int argc, char** argv) {
   std::vector<SkeletonPose> poses;
   poses.reserve(observations->size());
   std::optional<Skeleton> skeleton;
+  double height_before_mm = 0.0;  // The fitted skeleton's, before the first frame.
   if (raw) {
     for (const Observation& o : *observations) poses.push_back(fitting::RawPoseFromObservation(*camera, o));
   } else {
@@ -200,6 +202,7 @@ int RunFit(int argc, char** argv) {
       Status status = (*tracker)->CalibrateFrom(std::span(observations->data(), n));
       if (!status.ok()) return Fail(status.WithContext(observations_path));
     }
+    height_before_mm = (*tracker)->skeleton().HeightMm();
     for (size_t i = 0; i < observations->size(); ++i) {
       auto pose = (*tracker)->Process((*observations)[i]);
       if (!pose.ok()) {
@@ -252,6 +255,18 @@ int RunFit(int argc, char** argv) {
   }
   std::fprintf(stderr, "vnect fit: %zu frames (%d with a person) -> %s\n%s", poses.size(), tracked,
                outputs.c_str(), floor.Line().c_str());
+  if (height_from_floor) {
+    // The skeleton keeps its height from before the first frame unless the floor gave a measure.
+    const double height_mm = skeleton->HeightMm();
+    if (std::abs(height_mm - height_before_mm) > 0.5) {
+      std::fprintf(stderr, "height: %.0f mm, measured on the floor (%.0f before)\n", height_mm,
+                   height_before_mm);
+    } else {
+      std::fprintf(stderr, "height: not measured (no still feet for 2 s over the floor, or a "
+                           "floor more than 30 %% off the person's scale): %.0f mm as given\n",
+                   height_mm);
+    }
+  }
   return 0;
 }
 
