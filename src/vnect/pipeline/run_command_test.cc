@@ -94,6 +94,9 @@ TEST(VnectRun, BadOptions) {
                         "/no/such/desc.json");
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --smoothing heavy"), "'responsive'");
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --max-people 0"), "--max-people");
+  // The height is measured on a known floor only (an estimated one has the fit's own scale).
+  ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --height-from-floor"),
+                        "--height-from-floor needs a known floor");
   // The paper's network follows one person: asking it for more fails before any work.
   ExpectFailsBeforeWork(RunVnect("--input " + kVideo + " --model vnect:/no/such/desc.json " +
                                  "--max-people 2"),
