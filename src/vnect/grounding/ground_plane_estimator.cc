@@ -15,7 +15,7 @@ constexpr double kStraightLegMaxAngleRad = 20.0 * M_PI / 180.0;
 // ... and its neck-over-ankles direction counts only within this angle of the image's up (−y):
 // a camera is not rolled or pitched further than that, and a straight-legged body beyond it is
 // upside down or lying (a cartwheel's single inverted frame made the up prior, and with it the
-// floor, point 130° away on 005_06).
+// floor, point 128° away on 005_06).
 constexpr double kMaxUpFromImageUpRad = 50.0 * M_PI / 180.0;
 
 bool LegStraight(const Joints3D& p, Joint hip, Joint knee, Joint ankle) {
@@ -180,7 +180,7 @@ void GroundPlaneEstimator::Refit() {
     // has walked a metre: on a slow walk towards the camera (05_01_walk at the `half` noise) it
     // explained 84 of 995 samples and stood 40 cm above the true floor 2 m from the camera. So
     // the plane fitted afresh from the prior replaces it when it explains clearly more samples
-    // and most of those the current plane explains (a refinement, not another level).
+    // and at least half of those the current plane explains (a refinement, not another level).
     plane = FitFrom(*estimate_.plane, prior, prior_variance_mm2);
     const std::optional<GroundPlane> afresh = FitFromPrior(prior, prior_variance_mm2);
     if (afresh.has_value() && (!plane.has_value() || Refines(*afresh, *plane))) plane = afresh;
