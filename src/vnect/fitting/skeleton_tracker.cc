@@ -315,10 +315,6 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& given) {
     pose.contacts = grounded.contacts;
     pose.joints_3d_world_mm = grounded.joints_3d_world_mm;
     pose.world_from_camera = grounded.world_from_camera;
-    // For the next frame: this one's pose is made with the skeleton it was fitted with.
-    if (options_.height_from_given_floor && !rescaled_to_floor_) {
-      VNECT_RETURN_IF_ERROR(RescaleToMeasuredHeight());
-    }
   }
   pose.state = TrackingState::kTracked;
   pose.joints_3d_global_mm = BodyJoints(ForwardKinematics(skeleton_, rotations, root));
@@ -335,6 +331,10 @@ StatusOr<SkeletonPose> SkeletonTracker::Process(const Observation& given) {
   pose.fit.iterations = fit->summary.iterations;
   pose.fit.cost = fit->summary.total_cost;
   pose.fit.time_us = fit->summary.time_us;
+  // For the next frame, once this one's pose is made with the skeleton it was fitted with.
+  if (options_.height_from_given_floor && !rescaled_to_floor_) {
+    VNECT_RETURN_IF_ERROR(RescaleToMeasuredHeight());
+  }
   return pose;
 }
 
