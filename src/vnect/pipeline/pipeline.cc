@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -97,7 +98,13 @@ Status PipelineOptions::Validate() const {
   return OkStatus();
 }
 
-void PipelineSummary::NoteFloor(const FrameResult& result) {
+void PipelineSummary::NotePeople(const FrameResult& result) {
+  for (const PersonResult& person : result.people) {
+    if (person.pose.state == TrackingState::kUntracked || person.skeleton == nullptr) continue;
+    last_height_mm = person.skeleton->HeightMm();
+    if (!first_height_mm.has_value()) first_height_mm = last_height_mm;
+    break;
+  }
   for (const PersonResult& person : result.people) {
     if (floor.Note(result.frame.index, person.pose.ground)) return;
   }
@@ -117,6 +124,11 @@ std::string PipelineSummary::Report() const {
                 frames_per_second(), wall_us / 1e6);
   out += line;
   out += floor.Line();
+  if (first_height_mm.has_value() && std::abs(*last_height_mm - *first_height_mm) > 0.5) {
+    std::snprintf(line, sizeof(line), "skeleton: %.0f mm tall (%.0f mm at the start)\n",
+                  *last_height_mm, *first_height_mm);
+    out += line;
+  }
   out += "  stage        p50 ms   p99 ms  mean ms\n";
   AppendStageLine(out, "decode", decode);
   AppendStageLine(out, "cnn", regressor);
@@ -249,7 +261,7 @@ Status Pipeline::Run(FrameSource& source, FrameSink& sink, const Observer& obser
     if (tracked) summary->back_end.Add(result.times.back_end_us);
     summary->sink.Add(result.times.sink_us);
     summary->latency.Add(result.times.latency_us);
-    summary->NoteFloor(result);
+    summary->NotePeople(result);
     if (observer) {
       status = CatchExceptions("the observer of " + where, [&] {
         observer(result, *summary);

@@ -45,10 +45,13 @@ struct PipelineSummary {
   LatencyStats decode, regressor, hands, back_end, sink, latency;  // hands: --hands only.
   // The floor of the first person in a frame who has one known (estimated or given).
   FloorSummary floor;
+  // The first tracked person's skeleton height in the first and the last frame they were seen
+  // (a streaming calibration or --height-from-floor changes it), mm.
+  std::optional<double> first_height_mm, last_height_mm;
 
   double frames_per_second() const { return wall_us > 0 ? frames * 1e6 / wall_us : 0.0; }
-  // Notes a frame's floor into `floor`.
-  void NoteFloor(const FrameResult& result);
+  // Notes a frame's floor into `floor` and its first tracked person's skeleton height.
+  void NotePeople(const FrameResult& result);
   // Multi-line text: counts, throughput, the floor (where the camera stands over it, in the form
   // --camera-height-mm/--camera-pitch-deg take), per-stage p50/p99.
   std::string Report() const;

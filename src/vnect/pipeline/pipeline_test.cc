@@ -225,8 +225,28 @@ TEST(PipelineSummary, ReportsTheFirstKnownFloorOfAFrame) {
     result.people.push_back(person);
   }
   PipelineSummary summary;
-  summary.NoteFloor(result);
+  summary.NotePeople(result);
   EXPECT_NE(summary.Report().find("floor: given: the camera 1400 mm above it"), std::string::npos)
+      << summary.Report();
+}
+
+// A skeleton whose height changed during the run (--height-from-floor, a streaming calibration)
+// is reported with the height it started with; an unchanged one is not.
+TEST(PipelineSummary, ReportsASkeletonHeightThatChanged) {
+  const auto frame_with = [](int64_t index, double height_mm) {
+    FrameResult result;
+    result.frame.index = index;
+    PersonResult person;
+    person.pose.state = TrackingState::kTracked;
+    person.skeleton = std::make_shared<const Skeleton>(Skeleton::Default(height_mm).value());
+    result.people.push_back(person);
+    return result;
+  };
+  PipelineSummary summary;
+  summary.NotePeople(frame_with(0, 1700.0));
+  EXPECT_EQ(summary.Report().find("skeleton:"), std::string::npos) << summary.Report();
+  summary.NotePeople(frame_with(1, 1612.0));
+  EXPECT_NE(summary.Report().find("skeleton: 1612 mm tall (1700 mm at the start)"), std::string::npos)
       << summary.Report();
 }
 
