@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command_registry.h"
+#include "height_from_floor_option.h"
 #include "vnect/fitting/raw_baseline.h"
 #include "vnect/fitting/skeleton_tracker.h"
 #include "vnect/geometry/camera_floor.h"
@@ -102,10 +103,7 @@ int RunFit(int argc, char** argv) {
       ->needs(height_of_camera);
   height_of_camera->needs("--camera-pitch-deg");
   bool height_from_floor = false;
-  app.add_flag("--height-from-floor", height_from_floor,
-               "measure the person's height from the known floor (--camera-height-mm and "
-               "--camera-pitch-deg, or the camera file's floor) and rescale the skeleton to it "
-               "once known");
+  AddHeightFromFloorFlag(app, &height_from_floor);
   app.add_flag("--no-grounding", no_grounding,
                "no floor, foot contacts or foot locking: the filtered fit as it is");
   CLI11_PARSE(app, argc, argv);

@@ -13,6 +13,7 @@
 
 #include "command_registry.h"
 #include "hand_model_option.h"
+#include "height_from_floor_option.h"
 #include "vnect/pipeline/run_job.h"
 #include "vnect/regressor/hands/hand_landmarker.h"
 #include "vnect/stream/vmc_sender.h"
@@ -134,10 +135,7 @@ int RunRun(int argc, char** argv) {
                  "the camera's height above the floor, mm (with --camera-pitch-deg: a known floor)");
   app.add_option("--camera-pitch-deg", options.camera_pitch_deg,
                  "the camera's downward pitch, degrees (0 = level)");
-  app.add_flag("--height-from-floor", options.height_from_floor,
-               "measure the person's height from the known floor (--camera-height-mm and "
-               "--camera-pitch-deg, or the camera file's floor) and rescale the skeleton to it "
-               "once known; --person-height-mm is then the first guess");
+  AddHeightFromFloorFlag(app, &options.height_from_floor);
   app.add_flag("--lock-feet,!--no-lock-feet", options.lock_feet,
                "hold planted feet on the floor (the default: feet on the grid, at a little leg "
                "jitter); --no-lock-feet: leave them where the filters put them");

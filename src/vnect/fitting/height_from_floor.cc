@@ -8,7 +8,8 @@
 namespace vnect::fitting {
 
 HeightFromFloor::HeightFromFloor(const HeightFromFloorOptions& options) : options_(options) {
-  CHECK(options.min_samples >= 1 && options.min_duration_s >= 0.0 && options.quantile > 0.0 &&
+  CHECK(options.min_samples >= 1 && options.max_samples >= options.min_samples &&
+        options.min_duration_s >= 0.0 && options.quantile > 0.0 &&
         options.quantile < 1.0 && options.max_change > 0.0 &&
         options.max_change < 1.0 && options.min_ray_slope > 0.0 && options.min_ray_slope < 1.0)
       << "HeightFromFloorOptions out of range";
@@ -23,6 +24,9 @@ void HeightFromFloor::Add(const GroundPlane& toe_plane, const Eigen::Vector3d& t
   const double fall_per_mm = -toe_plane.normal.dot(ray);
   if (!(fall_per_mm > options_.min_ray_slope)) return;
   ratios_.push_back(toe_plane.offset_mm / fall_per_mm / distance_mm);
+  if (static_cast<int>(ratios_.size()) >= 2 * options_.max_samples) {
+    ratios_.erase(ratios_.begin(), ratios_.end() - options_.max_samples);  // Amortised O(1).
+  }
   if (!first_us_.has_value()) first_us_ = timestamp_us;
   last_us_ = timestamp_us;
 }

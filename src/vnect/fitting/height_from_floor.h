@@ -23,6 +23,9 @@ struct HeightFromFloorOptions {
   // A scale further than this from 1 is taken for a floor that is not the person's (feet on a
   // box, a wrong camera height) and never given. (0, 1).
   double max_change = 0.3;
+  // Only the newest this many samples count (a floor that never gives a scale must not make
+  // every frame sort a growing list). >= min_samples.
+  int max_samples = 1000;
   // Rays flatter than this (|normal · ray|) meet the floor too far off for their 2D noise. (0, 1).
   double min_ray_slope = 0.05;
 };
